@@ -1,0 +1,25 @@
+// coulomb2d: run scenes, evaluate the closed forms, reproduce the paper's figures.
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"coulomb2d: the two-dimensional Coulomb friction oscillator (F. Xia's model, the "
+               "exact set-valued law, closed-form references)"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  coulomb2d::app::add_run_command(app, exit_code);
+  coulomb2d::app::add_reference_command(app, exit_code);
+  coulomb2d::app::add_reproduce_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2; // bad command line: the same exit code as bad scene input
+  }
+  return exit_code;
+}

@@ -1,0 +1,6 @@
+# Closed forms that need no integrator: Den Hartog, the exact circle, permanent stick, shooting.
+file(GLOB reference_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(coulomb2d_reference ${reference_sources})
+add_library(coulomb2d::reference ALIAS coulomb2d_reference)
+target_include_directories(coulomb2d_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(coulomb2d_reference PRIVATE coulomb2d_warnings GSL::gsl Boost::headers)

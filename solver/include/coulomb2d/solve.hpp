@@ -1,0 +1,31 @@
+#pragma once
+// solve(scene): joins a scene (the problem, as data) with its model and method.
+#include <functional>
+
+#include "coulomb2d/scene.hpp"
+#include "coulomb2d/solution.hpp"
+
+namespace coulomb2d {
+
+struct SolveOptions {
+  /// Samples before this time are not stored (the statistics only need the last periods).
+  double record_from = 0.0;
+  /// Called now and then with the fraction of the run done (progress display).
+  std::function<void(double)> progress;
+};
+
+/// Runs the scene with its model and method (Scene::run) from t = 0 to run_duration(scene).
+Solution solve(const Scene&, const SolveOptions& = {});
+
+// The individual solvers; solve() dispatches to them.
+Solution solve_xia(const Scene&, const SolveOptions&);               ///< dopri5, rk4, rosenbrock4
+Solution solve_exact_event(const Scene&, const SolveOptions&);       ///< 2-D event-driven
+Solution solve_exact_analytic_1d(const Scene&, const SolveOptions&); ///< 1-D closed-form slides
+Solution solve_exact_moreau(const Scene&, const SolveOptions&);      ///< Moreau-Jean time-stepping
+
+/// The line of a collinear scene: motion that provably stays on a line through the origin
+/// (forcing on both axes proportional to one function of time, start state on the line,
+/// equal damping). Returns the unit direction of the line; nullopt when the scene is not 1-D.
+std::optional<Vec2> collinear_direction(const Scene&);
+
+} // namespace coulomb2d

@@ -1,0 +1,26 @@
+# GoogleTest unit tests, one executable per folder (tests/<area>/*.cpp -> <area>_tests),
+# discovered by ctest at test time so that the build does not run them.
+include(GoogleTest)
+
+function(coulomb2d_test_folder area)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${area}_tests ${sources})
+  target_link_libraries(${area}_tests PRIVATE coulomb2d::solver coulomb2d_warnings
+                        GTest::gtest_main ${ARGN})
+  target_compile_definitions(${area}_tests PRIVATE
+    COULOMB2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COULOMB2D_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(${area}_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit;${area}"
+                       TIMEOUT 300)
+endfunction()
+
+coulomb2d_test_folder(solver)
+coulomb2d_test_folder(scene)
+coulomb2d_test_folder(exact coulomb2d::reference)
+coulomb2d_test_folder(reference coulomb2d::reference)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
