@@ -1,0 +1,659 @@
+// Scene files: TOML (toml++ 3) -> Scene, then the value rules. Format: docs/scene-files.md.
+//
+// Two stages, one set of rules: parse_scene() checks the structure (known keys, required keys,
+// types) while it fills a Scene, then runs the same validate() that validate_scene() runs on a
+// scene built in code. The parse stage hands the validator the TOML spelling of keys that have
+// more than one (xi vs xi_x/xi_y, beta vs harmonics[i].beta) and where each value stood, so that
+// every message names the key as written in the file and its line.
+#include "coulomb2d/scene_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <system_error>
+
+namespace coulomb2d {
+
+namespace {
+
+constexpr double max_mag = scene_max_magnitude;
+constexpr double max_time = scene_max_run_time;
+constexpr std::size_t max_harmonics = 1000;
+
+// ---- what each key allows (shared by the type checks of the parser and the value checks) ----
+const std::string nonneg = "a finite number >= 0 and <= 1e12";
+const std::string positive = "a finite number > 0 and <= 1e12";
+const std::string any_finite = "a finite number with magnitude <= 1e12";
+const std::string beta_allowed =
+    "a finite number with magnitude <= 1e12 (a negative beta is a phase shift of pi)";
+const std::string omega_allowed = "a finite number > 0 and <= 1e12 (0 only when beta = 0)";
+const std::string time_allowed = "a finite number > 0 and <= 1e9";
+const std::string periods_allowed = "a finite number > 0 (the run may last at most 1e9 time units)";
+const std::string rtol_allowed = "a finite number with 0 < rtol < 1";
+const std::string atol_allowed = "a finite number > 0";
+const std::string dt_allowed = "a finite number > 0, at most the run length";
+const std::string theta_allowed = "a finite number in [0.5, 1]";
+const std::string stick_speed_allowed = "a finite number in (0, 1)";
+const std::string stick_min_allowed = "a finite number in [0, 1)";
+const std::string max_steps_allowed = "an integer >= 1";
+const std::string model_allowed = "one of \"xia\", \"xia-isotropic\", \"exact\", \"moreau\"";
+const std::string method_allowed =
+    "one of \"auto\", \"dopri5\", \"rk4\", \"rosenbrock4\", \"event\", \"moreau\"";
+const std::string resultant_allowed = "one of \"consistent\", \"literal\"";
+
+// ---- the keys allowed at each place ----
+const std::vector<std::string> top_keys{"title", "system", "forcing", "start", "run"};
+const std::vector<std::string> system_keys{"xi", "xi_x", "xi_y", "mu_s", "mu_k"};
+const std::vector<std::string> forcing_keys{"x", "y"};
+const std::vector<std::string> axis_keys{"beta",      "Omega",  "phi",
+                                         "harmonics", "series", "interpolation"};
+const std::vector<std::string> term_keys{"beta", "Omega", "phi"};
+const std::vector<std::string> start_keys{"x", "y", "vx", "vy"};
+const std::vector<std::string> run_keys{"model",
+                                        "method",
+                                        "alpha",
+                                        "stick_resultant",
+                                        "periods",
+                                        "period",
+                                        "duration",
+                                        "rtol",
+                                        "atol",
+                                        "dt",
+                                        "theta",
+                                        "stick_speed",
+                                        "stick_min_duration",
+                                        "max_steps"};
+
+std::string join(const std::vector<std::string>& words, std::string_view sep = ", ") {
+  std::string s;
+  for (const std::string& w : words) {
+    if (!s.empty()) s += sep;
+    s += w;
+  }
+  return s;
+}
+
+// Text from the file, safe to print on a terminal: control and non-ASCII bytes as \xNN, cut.
+std::string printable(std::string_view text, std::size_t max_len = 60) {
+  std::string s;
+  for (char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (u >= 0x20 && u < 0x7f) {
+      s += ch;
+    } else {
+      constexpr char hex[] = "0123456789abcdef";
+      s += "\\x";
+      s += hex[u >> 4];
+      s += hex[u & 15];
+    }
+    if (s.size() >= max_len) {
+      s += "...";
+      break;
+    }
+  }
+  return s;
+}
+
+std::string number_text(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string in_quotes(std::string_view s) {
+  return "\"" + printable(s) + "\"";
+}
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+  case toml::node_type::string:
+    return "a string";
+  case toml::node_type::integer:
+    return "an integer";
+  case toml::node_type::floating_point:
+    return "a float";
+  case toml::node_type::boolean:
+    return "a boolean";
+  case toml::node_type::date:
+    return "a date";
+  case toml::node_type::time:
+    return "a time";
+  case toml::node_type::date_time:
+    return "a date-time";
+  case toml::node_type::array:
+    return "an array";
+  case toml::node_type::table:
+    return "a table";
+  case toml::node_type::none:
+    break;
+  }
+  return "nothing";
+}
+
+// A TOML value as it could be written in the file (for "key = value" in messages).
+std::string value_text(const toml::node& n) {
+  if (const auto* s = n.as_string()) return in_quotes(s->get());
+  if (const auto* i = n.as_integer()) return std::to_string(i->get());
+  if (const auto* f = n.as_floating_point()) return number_text(f->get());
+  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
+  std::ostringstream os;
+  if (const auto* d = n.as_date())
+    os << *d;
+  else if (const auto* t = n.as_time())
+    os << *t;
+  else if (const auto* dt = n.as_date_time())
+    os << *dt;
+  else if (n.is_array())
+    os << "[...]";
+  else if (n.is_table())
+    os << "{...}";
+  return printable(os.str());
+}
+
+// ---- where things stand, and how messages are made ----
+
+struct Context {
+  std::string file; // as named in messages
+  std::map<std::string, toml::source_position> where;
+  // The TOML spelling of fields that have more than one.
+  std::string xi_x_key = "system.xi_x";
+  std::string xi_y_key = "system.xi_y";
+  bool harmonics_syntax[2] = {false, false};
+
+  std::string label() const {
+    return file.empty() ? std::string("<scene>") : printable(file, 4096);
+  }
+  std::string prefix(const std::string& key) const {
+    std::string p = label();
+    if (const auto it = where.find(key); it != where.end() && it->second.line > 0)
+      p += ":" + std::to_string(it->second.line) + ":" + std::to_string(it->second.column);
+    return p + ": ";
+  }
+  // `rest` follows the key: " = VALUE: must be ..." or ": missing ...".
+  [[noreturn]] void fail(const std::string& key, const std::string& rest,
+                         const std::string& allowed = {}) const {
+    throw SceneError(file, key, prefix(key) + printable(key, 200) + rest, allowed);
+  }
+  void note(const std::string& key, const toml::source_region& r) { where.emplace(key, r.begin); }
+};
+
+std::string dotted(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+// The section a key belongs to when it is not allowed where it stands ("alpha" in [system]).
+std::optional<std::string> home_of(std::string_view key) {
+  const std::pair<const char*, const std::vector<std::string>*> sections[] = {
+      {"the top level", &top_keys},
+      {"[system]", &system_keys},
+      {"[forcing.x] / [forcing.y]", &axis_keys},
+      {"[start]", &start_keys},
+      {"[run]", &run_keys}};
+  for (const auto& [name, keys] : sections)
+    if (std::find(keys->begin(), keys->end(), key) != keys->end()) return name;
+  return std::nullopt;
+}
+
+// Unknown keys first, before any value is read: a misspelt required key reads as a misspelling,
+// not as a missing key. The first unknown key in file order is reported.
+void check_keys(Context& c, const toml::table& t, const std::string& path, const std::string& place,
+                const std::vector<std::string>& allowed) {
+  const toml::key* first = nullptr;
+  for (auto&& [k, v] : t) {
+    if (std::find(allowed.begin(), allowed.end(), k.str()) != allowed.end()) continue;
+    const auto& b = k.source().begin;
+    if (!first || b.line < first->source().begin.line ||
+        (b.line == first->source().begin.line && b.column < first->source().begin.column))
+      first = &k;
+  }
+  if (!first) return;
+  const std::string key = dotted(path, first->str());
+  c.note(key, first->source());
+  std::string rest = ": unknown key";
+  if (const auto m = closest_match(first->str(), allowed)) {
+    rest += "; did you mean '" + *m + "'?";
+  } else if (const auto home = home_of(first->str())) {
+    rest += "; '" + std::string(first->str()) + "' belongs in " + *home;
+  }
+  rest += " (" + place + " allows: " + join(allowed) + ")";
+  c.fail(key, rest, join(allowed));
+}
+
+[[noreturn]] void wrong_type(Context& c, const std::string& key, const toml::node& n,
+                             const std::string& allowed) {
+  c.note(key, n.source());
+  c.fail(key, " = " + value_text(n) + ": wrong type (" + type_name(n) + "); must be " + allowed,
+         allowed);
+}
+
+[[noreturn]] void missing(Context& c, const toml::table& t, const std::string& key,
+                          const std::string& allowed, const std::string& why = {}) {
+  c.note(key, t.source());
+  c.fail(key,
+         ": missing required key" + (why.empty() ? "" : " (" + why + ")") + "; must be " + allowed,
+         allowed);
+}
+
+std::optional<double> number(Context& c, const toml::table& t, const std::string& path,
+                             std::string_view name, const std::string& allowed) {
+  const toml::node* n = t.get(name);
+  if (!n) return std::nullopt;
+  const std::string key = dotted(path, name);
+  c.note(key, n->source());
+  if (const auto* i = n->as_integer()) return static_cast<double>(i->get());
+  if (const auto* f = n->as_floating_point()) return f->get();
+  wrong_type(c, key, *n, allowed);
+}
+
+std::optional<std::string> string(Context& c, const toml::table& t, const std::string& path,
+                                  std::string_view name, const std::string& allowed) {
+  const toml::node* n = t.get(name);
+  if (!n) return std::nullopt;
+  const std::string key = dotted(path, name);
+  c.note(key, n->source());
+  if (const auto* s = n->as_string()) return s->get();
+  wrong_type(c, key, *n, allowed);
+}
+
+std::optional<long long> integer(Context& c, const toml::table& t, const std::string& path,
+                                 std::string_view name, const std::string& allowed) {
+  const toml::node* n = t.get(name);
+  if (!n) return std::nullopt;
+  const std::string key = dotted(path, name);
+  c.note(key, n->source());
+  if (const auto* i = n->as_integer()) return static_cast<long long>(i->get());
+  wrong_type(c, key, *n, allowed + " (written without a decimal point or exponent)");
+}
+
+const toml::table* table(Context& c, const toml::table& t, const std::string& path,
+                         std::string_view name, const std::string& what) {
+  const toml::node* n = t.get(name);
+  if (!n) return nullptr;
+  const std::string key = dotted(path, name);
+  c.note(key, n->source());
+  if (const auto* tt = n->as_table()) return tt;
+  wrong_type(c, key, *n, what);
+}
+
+// An enumeration value: one of `names`, with a hint for near misses.
+[[noreturn]] void bad_name(Context& c, const std::string& key, const std::string& value,
+                           const std::vector<std::string>& names, const std::string& allowed) {
+  std::string rest = " = " + in_quotes(value) + ": must be " + allowed;
+  if (const auto m = closest_match(value, names)) rest += "; did you mean '" + *m + "'?";
+  c.fail(key, rest, allowed);
+}
+
+// ---- the value rules ----
+
+void check(const Context& c, const std::string& key, double v, bool ok, const std::string& allowed,
+           const std::string& why = {}) {
+  if (std::isfinite(v) && ok) return;
+  c.fail(key, " = " + number_text(v) + ": must be " + allowed + (why.empty() ? "" : "; " + why),
+         allowed);
+}
+
+std::vector<Method> methods_for(Model m) {
+  if (m == Model::exact) return {Method::automatic, Method::event, Method::moreau};
+  return {Method::automatic, Method::dopri5, Method::rk4, Method::rosenbrock4};
+}
+
+std::string method_list(Model m) {
+  std::vector<std::string> names;
+  for (Method x : methods_for(m)) names.push_back("\"" + std::string(to_string(x)) + "\"");
+  return join(names);
+}
+
+void validate(const Scene& s, const Context& c) {
+  // [system]
+  const System& sys = s.system;
+  check(c, c.xi_x_key, sys.xi_x, sys.xi_x >= 0 && sys.xi_x <= max_mag, nonneg);
+  check(c, c.xi_y_key, sys.xi_y, sys.xi_y >= 0 && sys.xi_y <= max_mag, nonneg);
+  check(c, "system.mu_k", sys.mu_k, sys.mu_k >= 0 && sys.mu_k <= max_mag, nonneg);
+  if (!(std::isfinite(sys.mu_s) && sys.mu_s >= sys.mu_k && sys.mu_s <= max_mag))
+    check(c, "system.mu_s", sys.mu_s, false,
+          "a finite number >= mu_k (" + number_text(sys.mu_k) + ") and <= 1e12",
+          "static friction is never below kinetic friction");
+
+  // [forcing.x], [forcing.y]
+  const AxisForcing* axes[2] = {&s.forcing.x, &s.forcing.y};
+  for (int a = 0; a < 2; ++a) {
+    const auto& terms = axes[a]->harmonics();
+    const std::string axis = a == 0 ? "forcing.x" : "forcing.y";
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+      const Harmonic& h = terms[i];
+      const std::string base = c.harmonics_syntax[a] || terms.size() != 1
+                                   ? axis + ".harmonics[" + std::to_string(i) + "]."
+                                   : axis + ".";
+      check(c, base + "beta", h.beta, std::abs(h.beta) <= max_mag, beta_allowed);
+      const bool omega_ok = (h.beta != 0.0 ? h.Omega > 0 : h.Omega >= 0) && h.Omega <= max_mag;
+      check(c, base + "Omega", h.Omega, omega_ok, omega_allowed,
+            h.beta != 0.0 && h.Omega <= 0
+                ? "a forced term (beta = " + number_text(h.beta) + ") needs a frequency Omega > 0"
+                : std::string());
+      check(c, base + "phi", h.phi, std::abs(h.phi) <= max_mag, any_finite);
+    }
+  }
+
+  // [start]
+  const char* start_names[4] = {"start.x", "start.y", "start.vx", "start.vy"};
+  for (std::size_t i = 0; i < 4; ++i)
+    check(c, start_names[i], s.start[i], std::abs(s.start[i]) <= max_mag, any_finite);
+
+  // [run]
+  const RunSettings& r = s.run;
+  if (to_string(r.model) == "?")
+    c.fail("run.model", ": not a known model; must be " + model_allowed);
+  if (to_string(r.method) == "?")
+    c.fail("run.method", ": not a known method; must be " + method_allowed);
+  if (to_string(r.stick_resultant) == "?")
+    c.fail("run.stick_resultant", ": not a known reading; must be " + resultant_allowed);
+  check(c, "run.alpha", r.alpha, r.alpha > 0 && r.alpha <= max_mag, positive);
+  check(c, "run.periods", r.periods, r.periods > 0, periods_allowed);
+  if (r.period)
+    check(c, "run.period", *r.period, *r.period > 0 && *r.period <= max_time, time_allowed);
+  if (r.duration)
+    check(c, "run.duration", *r.duration, *r.duration > 0 && *r.duration <= max_time, time_allowed);
+  if (r.rtol) check(c, "run.rtol", *r.rtol, *r.rtol > 0 && *r.rtol < 1, rtol_allowed);
+  if (r.atol) check(c, "run.atol", *r.atol, *r.atol > 0, atol_allowed);
+  check(c, "run.dt", r.dt, r.dt > 0, dt_allowed);
+  check(c, "run.theta", r.theta, r.theta >= 0.5 && r.theta <= 1, theta_allowed);
+  check(c, "run.stick_speed", r.stick_speed, r.stick_speed > 0 && r.stick_speed < 1,
+        stick_speed_allowed);
+  check(c, "run.stick_min_duration", r.stick_min_duration,
+        r.stick_min_duration >= 0 && r.stick_min_duration < 1, stick_min_allowed);
+  if (r.max_steps < 1)
+    c.fail("run.max_steps", " = " + std::to_string(r.max_steps) + ": must be " + max_steps_allowed,
+           max_steps_allowed);
+
+  // The method must fit the model.
+  const auto fits = methods_for(r.model);
+  if (std::find(fits.begin(), fits.end(), r.method) == fits.end()) {
+    const std::string allowed = method_list(r.model);
+    c.fail("run.method",
+           " = \"" + std::string(to_string(r.method)) + "\": does not fit model \"" +
+               std::string(to_string(r.model)) + "\"; must be one of " + allowed +
+               " (dopri5, rk4, rosenbrock4 integrate the xia models; event and moreau solve the "
+               "exact model)",
+           allowed);
+  }
+
+  // The statistics period and the run length.
+  const std::optional<double> T = statistics_period(s);
+  if (!T && !r.duration) {
+    std::vector<std::string> w;
+    for (const AxisForcing* ax : axes)
+      for (double o : ax->frequencies()) w.push_back(number_text(o));
+    c.fail("run.period",
+           ": missing: the forcing frequencies (Omega = " + join(w) +
+               ") have no common period within 1000 cycles of the slowest one; give run.period "
+               "(the statistics period, a finite number > 0) or run.duration (the run length)",
+           time_allowed);
+  }
+  const double length = r.duration ? *r.duration : r.periods * *T;
+  if (!r.duration && !(length <= max_time))
+    c.fail("run.periods",
+           " = " + number_text(r.periods) + ": the run would last " + number_text(length) +
+               " time units (" + number_text(r.periods) + " periods of " + number_text(*T) +
+               "); at most 1e9 time units are allowed: lower run.periods or run.period, or give "
+               "run.duration",
+           periods_allowed);
+  const Method m = effective_method(r);
+  if ((m == Method::rk4 || m == Method::moreau) && !(r.dt <= length))
+    c.fail("run.dt",
+           " = " + number_text(r.dt) + ": must be at most the run length (" + number_text(length) +
+               " time units) for the fixed-step method " + std::string(to_string(m)),
+           dt_allowed);
+}
+
+// ---- the structure ----
+
+AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path, bool& syntax) {
+  check_keys(c, t, path, "[" + path + "]", axis_keys);
+  for (const char* k : {"series", "interpolation"})
+    if (const toml::node* n = t.get(k)) {
+      c.note(dotted(path, k), n->source());
+      c.fail(dotted(path, k),
+             ": time-series forcing is not supported yet; give beta, Omega and phi, or "
+             "harmonics = [{ beta = ..., Omega = ..., phi = ... }, ...]",
+             "beta, Omega, phi or harmonics");
+    }
+  const auto beta = number(c, t, path, "beta", beta_allowed);
+  const auto Omega = number(c, t, path, "Omega", omega_allowed);
+  const auto phi = number(c, t, path, "phi", any_finite);
+  const toml::node* h = t.get("harmonics");
+  if (!h) {
+    if (!beta) missing(c, t, dotted(path, "beta"), beta_allowed, "or give harmonics = [...]");
+    if (!Omega) missing(c, t, dotted(path, "Omega"), omega_allowed);
+    return AxisForcing::harmonic(*beta, *Omega, phi.value_or(0.0));
+  }
+  const std::string key = dotted(path, "harmonics");
+  c.note(key, h->source());
+  const std::string terms_allowed =
+      "an array of 1 to 1000 tables { beta = ..., Omega = ..., phi = ... }";
+  if (beta || Omega || phi)
+    c.fail(key,
+           ": harmonics = [...] cannot be combined with beta, Omega or phi in [" + path +
+               "]; put every term in the list",
+           terms_allowed);
+  const toml::array* arr = h->as_array();
+  if (!arr) wrong_type(c, key, *h, terms_allowed);
+  if (arr->empty() || arr->size() > max_harmonics)
+    c.fail(key, ": has " + std::to_string(arr->size()) + " terms; must be " + terms_allowed,
+           terms_allowed);
+  syntax = true;
+  std::vector<Harmonic> terms;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& el = *arr->get(i);
+    const std::string p = key + "[" + std::to_string(i) + "]";
+    c.note(p, el.source());
+    const toml::table* term = el.as_table();
+    if (!term) wrong_type(c, p, el, "a table { beta = ..., Omega = ..., phi = ... }");
+    check_keys(c, *term, p, "a harmonics term", term_keys);
+    const auto b = number(c, *term, p, "beta", beta_allowed);
+    const auto w = number(c, *term, p, "Omega", omega_allowed);
+    const auto f = number(c, *term, p, "phi", any_finite);
+    if (!b) missing(c, *term, p + ".beta", beta_allowed);
+    if (!w) missing(c, *term, p + ".Omega", omega_allowed);
+    terms.push_back(Harmonic{*b, *w, f.value_or(0.0)});
+  }
+  return AxisForcing(std::move(terms));
+}
+
+void read_system(Context& c, const toml::table& t, System& sys) {
+  check_keys(c, t, "system", "[system]", system_keys);
+  const auto xi = number(c, t, "system", "xi", nonneg);
+  const auto xi_x = number(c, t, "system", "xi_x", nonneg);
+  const auto xi_y = number(c, t, "system", "xi_y", nonneg);
+  if (xi && (xi_x || xi_y))
+    c.fail("system.xi",
+           ": give either xi (the same damping on both axes) or xi_x and xi_y, not both; each must "
+           "be " +
+               nonneg,
+           nonneg);
+  if (xi) {
+    sys.xi_x = sys.xi_y = *xi;
+    c.xi_x_key = c.xi_y_key = "system.xi";
+  } else if (xi_x || xi_y) {
+    if (!xi_x) missing(c, t, "system.xi_x", nonneg, "xi_x and xi_y go together, or give xi");
+    if (!xi_y) missing(c, t, "system.xi_y", nonneg, "xi_x and xi_y go together, or give xi");
+    sys.xi_x = *xi_x;
+    sys.xi_y = *xi_y;
+  }
+  const auto mu_k = number(c, t, "system", "mu_k", nonneg);
+  const auto mu_s = number(c, t, "system", "mu_s", "a finite number >= mu_k and <= 1e12");
+  if (!mu_k) missing(c, t, "system.mu_k", nonneg, "the kinetic friction coefficient");
+  sys.mu_k = *mu_k;
+  sys.mu_s = mu_s.value_or(*mu_k);
+}
+
+void read_run(Context& c, const toml::table& t, RunSettings& r) {
+  check_keys(c, t, "run", "[run]", run_keys);
+  bool moreau_model = false;
+  if (const auto m = string(c, t, "run", "model", model_allowed)) {
+    if (*m == "moreau") {
+      r.model = Model::exact;
+      moreau_model = true;
+    } else if (const auto pm = parse_model(*m)) {
+      r.model = *pm;
+    } else {
+      bad_name(c, "run.model", *m, {"xia", "xia-isotropic", "exact", "moreau"}, model_allowed);
+    }
+  }
+  if (const auto m = string(c, t, "run", "method", method_allowed)) {
+    const auto pm = parse_method(*m);
+    if (!pm)
+      bad_name(c, "run.method", *m, {"auto", "dopri5", "rk4", "rosenbrock4", "event", "moreau"},
+               method_allowed);
+    if (moreau_model && *pm != Method::automatic && *pm != Method::moreau)
+      c.fail("run.method",
+             " = " + in_quotes(*m) +
+                 ": does not fit model \"moreau\" (the exact model solved by Moreau-Jean time "
+                 "stepping); must be one of \"auto\", \"moreau\"",
+             "one of \"auto\", \"moreau\"");
+    r.method = *pm;
+  }
+  if (moreau_model) r.method = Method::moreau;
+  if (const auto v = number(c, t, "run", "alpha", positive)) r.alpha = *v;
+  if (const auto v = string(c, t, "run", "stick_resultant", resultant_allowed)) {
+    const auto p = parse_stick_resultant(*v);
+    if (!p) bad_name(c, "run.stick_resultant", *v, {"consistent", "literal"}, resultant_allowed);
+    r.stick_resultant = *p;
+  }
+  if (const auto v = number(c, t, "run", "periods", periods_allowed)) r.periods = *v;
+  r.period = number(c, t, "run", "period", time_allowed);
+  r.duration = number(c, t, "run", "duration", time_allowed);
+  r.rtol = number(c, t, "run", "rtol", rtol_allowed);
+  r.atol = number(c, t, "run", "atol", atol_allowed);
+  if (const auto v = number(c, t, "run", "dt", dt_allowed)) r.dt = *v;
+  if (const auto v = number(c, t, "run", "theta", theta_allowed)) r.theta = *v;
+  if (const auto v = number(c, t, "run", "stick_speed", stick_speed_allowed)) r.stick_speed = *v;
+  if (const auto v = number(c, t, "run", "stick_min_duration", stick_min_allowed))
+    r.stick_min_duration = *v;
+  if (const auto v = integer(c, t, "run", "max_steps", max_steps_allowed)) r.max_steps = *v;
+}
+
+} // namespace
+
+int edit_distance(std::string_view a, std::string_view b) {
+  const auto lower = [](char ch) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  };
+  const std::size_t n = a.size(), m = b.size();
+  // d[i][j]: distance between the first i characters of a and the first j of b.
+  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1, 0));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const int cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
+std::optional<std::string>
+closest_match(std::string_view word, const std::vector<std::string>& candidates, int max_distance) {
+  // Long garbage keys are never near misses; skip the quadratic distance for them.
+  if (word.size() > 64) return std::nullopt;
+  std::optional<std::string> best;
+  int best_d = max_distance + 1;
+  for (const std::string& cand : candidates) {
+    const int dist = edit_distance(word, cand);
+    if (dist < best_d) {
+      best_d = dist;
+      best = cand;
+    }
+  }
+  return best;
+}
+
+Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name) {
+  Context c;
+  c.file = name.string();
+  toml::table doc;
+  try {
+    doc = toml::parse(toml_text, c.file);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw SceneError(c.file, "(syntax)",
+                     c.label() + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                         ": (syntax): not valid TOML: " + printable(e.description(), 300),
+                     "a TOML 1.0 document");
+  }
+
+  Scene s;
+  s.source = name;
+  check_keys(c, doc, "", "the top level", top_keys);
+  if (const auto title = string(c, doc, "", "title", "a string")) s.title = *title;
+
+  const toml::table* sys = table(c, doc, "", "system", "a table [system]");
+  if (!sys)
+    c.fail("system",
+           ": missing required table [system]; a scene needs at least [system] with mu_k = ...",
+           "a table [system]");
+  read_system(c, *sys, s.system);
+
+  if (const toml::table* f = table(c, doc, "", "forcing", "a table [forcing] with x and y")) {
+    check_keys(c, *f, "forcing", "[forcing]", forcing_keys);
+    if (const toml::table* x = table(c, *f, "forcing", "x", "a table [forcing.x]"))
+      s.forcing.x = read_axis(c, *x, "forcing.x", c.harmonics_syntax[0]);
+    if (const toml::table* y = table(c, *f, "forcing", "y", "a table [forcing.y]"))
+      s.forcing.y = read_axis(c, *y, "forcing.y", c.harmonics_syntax[1]);
+  }
+
+  if (const toml::table* st = table(c, doc, "", "start", "a table [start]")) {
+    check_keys(c, *st, "start", "[start]", start_keys);
+    for (std::size_t i = 0; i < 4; ++i)
+      if (const auto v = number(c, *st, "start", start_keys[i], any_finite)) s.start[i] = *v;
+  }
+
+  if (const toml::table* r = table(c, doc, "", "run", "a table [run]")) read_run(c, *r, s.run);
+
+  validate(s, c);
+  return s;
+}
+
+Scene read_scene(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  const auto fail = [&](const std::string& why) -> Scene {
+    throw SceneError(name, "(file)",
+                     (name.empty() ? std::string("<scene>") : printable(name, 4096)) +
+                         ": (file): cannot read the scene file: " + why,
+                     "a readable TOML file");
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) return fail("it is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return fail(std::strerror(errno));
+  std::string text;
+  char buf[4096];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > scene_max_file_bytes)
+      return fail("larger than " + std::to_string(scene_max_file_bytes >> 10) +
+                  " KiB; a scene file is a few hundred bytes of TOML");
+  }
+  if (in.bad()) return fail(std::strerror(errno));
+  return parse_scene(text, file);
+}
+
+void validate_scene(const Scene& scene) {
+  Context c;
+  c.file = scene.source.string();
+  validate(scene, c);
+}
+
+} // namespace coulomb2d

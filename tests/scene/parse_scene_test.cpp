@@ -1,0 +1,422 @@
+// Valid scene files parse to the expected values: every key, the defaults, both spellings of
+// the damping, harmonic sums, integers where floats are expected, the model "moreau".
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "coulomb2d/scene_file.hpp"
+
+namespace c2 = coulomb2d;
+
+namespace {
+
+c2::Scene parse(const std::string& text) {
+  return c2::parse_scene(text, "test.toml");
+}
+
+// The key a SceneError names, or "" when the text parses.
+std::string error_key(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const c2::SceneError& e) {
+    return e.key();
+  }
+  return "";
+}
+
+std::string error_text(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const c2::SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(ParseScene, EveryKey) {
+  const c2::Scene s = parse(R"(
+title = "Fig. 6: elliptic orbit, two stops per cycle"
+[system]
+xi_x = 1.0
+xi_y = 0.5
+mu_s = 0.5
+mu_k = 0.4
+[forcing.x]
+beta = 0.5
+Omega = 0.2
+phi = 0.1
+[forcing.y]
+beta = -0.25
+Omega = 0.3
+phi = 0.7853981633974483
+[start]
+x = 0.1
+y = -0.2
+vx = 0.3
+vy = -0.4
+[run]
+model = "xia-isotropic"
+method = "rosenbrock4"
+alpha = 500.0
+stick_resultant = "literal"
+periods = 12.5
+period = 31.0
+duration = 400.0
+rtol = 1e-9
+atol = 1e-11
+dt = 2e-3
+theta = 0.75
+stick_speed = 1e-2
+stick_min_duration = 0.0
+max_steps = 12345
+)");
+  EXPECT_EQ(s.title, "Fig. 6: elliptic orbit, two stops per cycle");
+  EXPECT_EQ(s.source, std::filesystem::path("test.toml"));
+  EXPECT_EQ(s.system.xi_x, 1.0);
+  EXPECT_EQ(s.system.xi_y, 0.5);
+  EXPECT_EQ(s.system.mu_s, 0.5);
+  EXPECT_EQ(s.system.mu_k, 0.4);
+  ASSERT_EQ(s.forcing.x.harmonics().size(), 1u);
+  EXPECT_EQ(s.forcing.x.harmonics()[0].beta, 0.5);
+  EXPECT_EQ(s.forcing.x.harmonics()[0].Omega, 0.2);
+  EXPECT_EQ(s.forcing.x.harmonics()[0].phi, 0.1);
+  ASSERT_EQ(s.forcing.y.harmonics().size(), 1u);
+  EXPECT_EQ(s.forcing.y.harmonics()[0].beta, -0.25);
+  EXPECT_EQ(s.forcing.y.harmonics()[0].Omega, 0.3);
+  EXPECT_EQ(s.forcing.y.harmonics()[0].phi, 0.7853981633974483);
+  EXPECT_EQ(s.start, (c2::State{0.1, -0.2, 0.3, -0.4}));
+  EXPECT_EQ(s.run.model, c2::Model::xia_isotropic);
+  EXPECT_EQ(s.run.method, c2::Method::rosenbrock4);
+  EXPECT_EQ(s.run.alpha, 500.0);
+  EXPECT_EQ(s.run.stick_resultant, c2::StickResultant::literal);
+  EXPECT_EQ(s.run.periods, 12.5);
+  EXPECT_EQ(s.run.period, 31.0);
+  EXPECT_EQ(s.run.duration, 400.0);
+  EXPECT_EQ(s.run.rtol, 1e-9);
+  EXPECT_EQ(s.run.atol, 1e-11);
+  EXPECT_EQ(s.run.dt, 2e-3);
+  EXPECT_EQ(s.run.theta, 0.75);
+  EXPECT_EQ(s.run.stick_speed, 1e-2);
+  EXPECT_EQ(s.run.stick_min_duration, 0.0);
+  EXPECT_EQ(s.run.max_steps, 12345);
+}
+
+TEST(ParseScene, Defaults) {
+  const c2::Scene s = parse("[system]\nmu_k = 0.3\n");
+  const c2::RunSettings d;
+  EXPECT_EQ(s.title, "");
+  EXPECT_EQ(s.system.xi_x, 0.0);
+  EXPECT_EQ(s.system.xi_y, 0.0);
+  EXPECT_EQ(s.system.mu_k, 0.3);
+  EXPECT_EQ(s.system.mu_s, 0.3) << "mu_s defaults to mu_k";
+  EXPECT_TRUE(s.forcing.x.unforced());
+  EXPECT_TRUE(s.forcing.y.unforced());
+  EXPECT_TRUE(s.forcing.x.harmonics().empty());
+  EXPECT_EQ(s.start, (c2::State{0, 0, 0, 0}));
+  EXPECT_EQ(s.run.model, d.model);
+  EXPECT_EQ(s.run.model, c2::Model::xia);
+  EXPECT_EQ(s.run.method, c2::Method::automatic);
+  EXPECT_EQ(s.run.alpha, 1000.0);
+  EXPECT_EQ(s.run.stick_resultant, c2::StickResultant::consistent);
+  EXPECT_EQ(s.run.periods, 40.0);
+  EXPECT_FALSE(s.run.period);
+  EXPECT_FALSE(s.run.duration);
+  EXPECT_FALSE(s.run.rtol);
+  EXPECT_FALSE(s.run.atol);
+  EXPECT_EQ(s.run.dt, d.dt);
+  EXPECT_EQ(s.run.theta, d.theta);
+  EXPECT_EQ(s.run.stick_speed, d.stick_speed);
+  EXPECT_EQ(s.run.stick_min_duration, d.stick_min_duration);
+  EXPECT_EQ(s.run.max_steps, d.max_steps);
+  // Unforced: the statistics period is the natural period.
+  EXPECT_DOUBLE_EQ(*c2::statistics_period(s), 2 * std::numbers::pi);
+}
+
+TEST(ParseScene, EmptyTablesTakeDefaults) {
+  const c2::Scene s = parse("[system]\nmu_k = 0\n[start]\n[run]\n[forcing]\n");
+  EXPECT_EQ(s.run.alpha, 1000.0);
+  EXPECT_EQ(s.start, (c2::State{0, 0, 0, 0}));
+  EXPECT_TRUE(s.forcing.x.harmonics().empty());
+}
+
+TEST(ParseScene, XiForBothAxes) {
+  const c2::Scene s = parse("[system]\nxi = 0.7\nmu_k = 0.1\n");
+  EXPECT_EQ(s.system.xi_x, 0.7);
+  EXPECT_EQ(s.system.xi_y, 0.7);
+  EXPECT_TRUE(s.system.isotropic_damping());
+}
+
+TEST(ParseScene, XiPerAxis) {
+  const c2::Scene s = parse("[system]\nxi_x = 0.7\nxi_y = 0.2\nmu_k = 0.1\n");
+  EXPECT_EQ(s.system.xi_x, 0.7);
+  EXPECT_EQ(s.system.xi_y, 0.2);
+  EXPECT_FALSE(s.system.isotropic_damping());
+}
+
+TEST(ParseScene, XiRules) {
+  EXPECT_EQ(error_key("[system]\nxi = 1\nxi_x = 1\nmu_k = 0.1\n"), "system.xi");
+  EXPECT_EQ(error_key("[system]\nxi_x = 1\nmu_k = 0.1\n"), "system.xi_y");
+  EXPECT_EQ(error_key("[system]\nxi_y = 1\nmu_k = 0.1\n"), "system.xi_x");
+  // A negative xi is named as written: xi, not xi_x.
+  EXPECT_EQ(error_key("[system]\nxi = -1\nmu_k = 0.1\n"), "system.xi");
+  EXPECT_EQ(error_key("[system]\nxi_x = 1\nxi_y = -1\nmu_k = 0.1\n"), "system.xi_y");
+}
+
+TEST(ParseScene, Harmonics) {
+  const c2::Scene s = parse(R"(
+[system]
+mu_k = 0.1
+[forcing.x]
+harmonics = [{ beta = 0.4, Omega = 0.3, phi = 0.5 }, { beta = 0.1, Omega = 0.9 }]
+[forcing.y]
+beta = 0.2
+Omega = 0.6
+)");
+  const auto& h = s.forcing.x.harmonics();
+  ASSERT_EQ(h.size(), 2u);
+  EXPECT_EQ(h[0].beta, 0.4);
+  EXPECT_EQ(h[0].Omega, 0.3);
+  EXPECT_EQ(h[0].phi, 0.5);
+  EXPECT_EQ(h[1].beta, 0.1);
+  EXPECT_EQ(h[1].Omega, 0.9);
+  EXPECT_EQ(h[1].phi, 0.0);
+  EXPECT_NEAR(*c2::statistics_period(s), 2 * std::numbers::pi / 0.3, 1e-9);
+}
+
+TEST(ParseScene, HarmonicsAsArrayOfTables) {
+  const c2::Scene s = parse(R"(
+[system]
+mu_k = 0.1
+[[forcing.y.harmonics]]
+beta = 0.4
+Omega = 0.3
+[[forcing.y.harmonics]]
+beta = 0.1
+Omega = 0.6
+phi = 1.0
+)");
+  ASSERT_EQ(s.forcing.y.harmonics().size(), 2u);
+  EXPECT_EQ(s.forcing.y.harmonics()[1].phi, 1.0);
+  EXPECT_TRUE(s.forcing.x.unforced());
+}
+
+TEST(ParseScene, OneTermSumEqualsHarmonic) {
+  const c2::Scene a =
+      parse("[system]\nmu_k = 0.1\n[forcing.x]\nbeta = 0.5\nOmega = 0.2\nphi = 0.3\n");
+  const c2::Scene b = parse(
+      "[system]\nmu_k = 0.1\n[forcing.x]\nharmonics = [{beta = 0.5, Omega = 0.2, phi = 0.3}]\n");
+  ASSERT_EQ(b.forcing.x.harmonics().size(), 1u);
+  for (double t : {0.0, 1.0, 17.5}) EXPECT_EQ(a.forcing.x.value(t), b.forcing.x.value(t));
+}
+
+TEST(ParseScene, HarmonicsErrorsNameTheTerm) {
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nharmonics = [{beta = 1, Omega = 1}, "
+                      "{beta = 1, Omega = -1}]\n"),
+            "forcing.x.harmonics[1].Omega");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nharmonics = [{beta = 1, Omega = 1}, "
+                      "{beta = 1}]\n"),
+            "forcing.x.harmonics[1].Omega");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nharmonics = [{beta = 1, omega = 1}]\n"),
+            "forcing.x.harmonics[0].omega");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nharmonics = [{beta = nan, Omega = 1}]\n"),
+            "forcing.x.harmonics[0].beta");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nharmonics = []\n"), "forcing.x.harmonics");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nharmonics = [1, 2]\n"),
+            "forcing.x.harmonics[0]");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nbeta = 1\nharmonics = [{beta = 1, Omega "
+                      "= 1}]\n"),
+            "forcing.x.harmonics");
+}
+
+TEST(ParseScene, IntegersWhereFloatsAreExpected) {
+  const c2::Scene s = parse(R"(
+[system]
+xi = 1
+mu_s = 1
+mu_k = 0
+[forcing.x]
+beta = 2
+Omega = 1
+phi = 0
+[start]
+x = 3
+[run]
+alpha = 100
+periods = 40
+dt = 1
+theta = 1
+)");
+  EXPECT_EQ(s.system.xi_x, 1.0);
+  EXPECT_EQ(s.system.mu_s, 1.0);
+  EXPECT_EQ(s.forcing.x.harmonics()[0].beta, 2.0);
+  EXPECT_EQ(s.start[c2::ix], 3.0);
+  EXPECT_EQ(s.run.alpha, 100.0);
+  EXPECT_EQ(s.run.periods, 40.0);
+  EXPECT_EQ(s.run.dt, 1.0);
+  EXPECT_EQ(s.run.theta, 1.0);
+}
+
+TEST(ParseScene, Models) {
+  const auto model = [](const std::string& m, const std::string& method = "") {
+    return parse("[system]\nmu_k = 0.1\n[run]\nmodel = \"" + m + "\"\n" +
+                 (method.empty() ? "" : "method = \"" + method + "\"\n"))
+        .run;
+  };
+  EXPECT_EQ(model("xia").model, c2::Model::xia);
+  EXPECT_EQ(model("xia-isotropic").model, c2::Model::xia_isotropic);
+  EXPECT_EQ(model("exact").model, c2::Model::exact);
+  EXPECT_EQ(model("exact").method, c2::Method::automatic);
+  EXPECT_EQ(model("exact", "event").method, c2::Method::event);
+  EXPECT_EQ(model("exact", "moreau").method, c2::Method::moreau);
+  // "moreau" is the exact model with method moreau.
+  EXPECT_EQ(model("moreau").model, c2::Model::exact);
+  EXPECT_EQ(model("moreau").method, c2::Method::moreau);
+  EXPECT_EQ(model("moreau", "auto").method, c2::Method::moreau);
+  EXPECT_EQ(model("moreau", "moreau").method, c2::Method::moreau);
+  EXPECT_EQ(model("xia", "dopri5").method, c2::Method::dopri5);
+  EXPECT_EQ(model("xia", "rk4").method, c2::Method::rk4);
+  EXPECT_EQ(model("xia-isotropic", "rosenbrock4").method, c2::Method::rosenbrock4);
+}
+
+TEST(ParseScene, MethodMustFitModel) {
+  for (const char* bad :
+       {"model = \"moreau\"\nmethod = \"event\"", "model = \"moreau\"\nmethod = \"rk4\"",
+        "model = \"exact\"\nmethod = \"dopri5\"", "model = \"xia\"\nmethod = \"event\"",
+        "model = \"xia-isotropic\"\nmethod = \"moreau\""})
+    EXPECT_EQ(error_key(std::string("[system]\nmu_k = 0.1\n[run]\n") + bad + "\n"), "run.method")
+        << bad;
+}
+
+TEST(ParseScene, DottedKeysAndInlineTables) {
+  const c2::Scene s =
+      parse("system = { mu_k = 0.2, xi = 0.5 }\nforcing.x.beta = 1.0\nforcing.x.Omega = 0.5\n"
+            "run.periods = 3\n");
+  EXPECT_EQ(s.system.mu_k, 0.2);
+  EXPECT_EQ(s.system.xi_y, 0.5);
+  EXPECT_EQ(s.forcing.x.harmonics()[0].beta, 1.0);
+  EXPECT_EQ(s.run.periods, 3.0);
+}
+
+TEST(ParseScene, BetaZeroAllowsOmegaZeroAndNegativeBeta) {
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nbeta = 0\nOmega = 0\n"), "");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nbeta = -1\nOmega = 1\n"), "");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[forcing.x]\nbeta = 1\nOmega = 0\n"), "forcing.x.Omega");
+}
+
+TEST(ParseScene, CommonPeriodOrRunPeriodOrDuration) {
+  const std::string incommensurate = "[system]\nmu_k = 0.1\n[forcing.x]\nbeta = 1\nOmega = 1\n"
+                                     "[forcing.y]\nbeta = 1\nOmega = 1.4142135623730951\n";
+  EXPECT_EQ(error_key(incommensurate), "run.period");
+  EXPECT_NE(error_text(incommensurate).find("no common period within 1000 cycles"),
+            std::string::npos);
+  EXPECT_EQ(error_key(incommensurate + "[run]\nperiod = 10\n"), "");
+  EXPECT_EQ(error_key(incommensurate + "[run]\nduration = 100\n"), "");
+}
+
+TEST(ParseScene, RunLengthLimit) {
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nperiods = 1e9\n"), "run.periods");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nperiod = 1e8\nperiods = 11\n"), "run.periods");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nperiod = 1e8\nperiods = 10\n"), "");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nduration = 2e9\n"), "run.duration");
+  // run.duration overrides periods x period.
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nperiods = 1e12\nduration = 10\n"), "");
+}
+
+TEST(ParseScene, DtAtMostTheRunForFixedStepMethods) {
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmethod = \"rk4\"\nduration = 1\ndt = 2\n"),
+            "run.dt");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmodel = \"moreau\"\nduration = 1\ndt = 2\n"),
+            "run.dt");
+  // dopri5 does not use dt.
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nduration = 1\ndt = 2\n"), "");
+}
+
+TEST(ParseScene, MessageFormat) {
+  const std::string text = "[system]\nmu_k = 0.1\n[run]\nalpha = -5\n";
+  EXPECT_EQ(error_text(text),
+            "test.toml:4:9: run.alpha = -5: must be a finite number > 0 and <= 1e12");
+  try {
+    parse(text);
+    FAIL();
+  } catch (const c2::SceneError& e) {
+    EXPECT_EQ(e.file(), "test.toml");
+    EXPECT_EQ(e.key(), "run.alpha");
+    EXPECT_EQ(e.allowed(), "a finite number > 0 and <= 1e12");
+  }
+  EXPECT_NE(error_text("[system]\nmu_k = \"0.4\"\n").find("wrong type (a string)"),
+            std::string::npos);
+  EXPECT_NE(error_text("[system]\nmu_k = true\n").find("wrong type (a boolean)"),
+            std::string::npos);
+  EXPECT_NE(error_text("[system]\nmu_k = nan\n").find("system.mu_k = nan: must be a finite"),
+            std::string::npos);
+  EXPECT_NE(error_text("[system]\nmu_k = -inf\n").find("system.mu_k = -inf"), std::string::npos);
+  EXPECT_NE(error_text("[system]\nmu_k = 0.4\nmu_s = 0.1\n")
+                .find("system.mu_s = 0.1: must be a "
+                      "finite number >= mu_k (0.4)"),
+            std::string::npos);
+}
+
+TEST(ParseScene, SyntaxErrorsGiveLineAndColumn) {
+  try {
+    parse("[system]\nmu_k = 0.1\nxi = = 2\n");
+    FAIL();
+  } catch (const c2::SceneError& e) {
+    EXPECT_EQ(e.key(), "(syntax)");
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("test.toml:3:", 0), 0u) << what;
+    EXPECT_NE(what.find("(syntax): not valid TOML"), std::string::npos) << what;
+  }
+}
+
+TEST(ParseScene, SeriesIsNotSupportedYet) {
+  const std::string t = "[system]\nmu_k = 0\n[forcing.y]\nseries = \"F.csv\"\n";
+  EXPECT_EQ(error_key(t), "forcing.y.series");
+  EXPECT_NE(error_text(t).find("not supported yet"), std::string::npos);
+}
+
+TEST(ReadScene, MissingFileAndDirectory) {
+  for (const std::string& path :
+       {std::string("/nonexistent/scene.toml"), std::string(COULOMB2D_TEST_DATA) + "/scene"}) {
+    try {
+      c2::read_scene(path);
+      FAIL() << path;
+    } catch (const c2::SceneError& e) {
+      EXPECT_EQ(e.key(), "(file)");
+      EXPECT_EQ(e.file(), path);
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+    }
+  }
+}
+
+TEST(ReadScene, RefusesHugeFilesUnparsed) {
+  const auto path = std::filesystem::temp_directory_path() / "coulomb2d-huge-scene.toml";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "[system]\nmu_k = 0.1\n";
+    out << std::string(c2::scene_max_file_bytes, '#') << "\n";
+  }
+  try {
+    c2::read_scene(path);
+    ADD_FAILURE();
+  } catch (const c2::SceneError& e) {
+    EXPECT_EQ(e.key(), "(file)");
+    EXPECT_NE(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(ReadScene, ReadsAValidFile) {
+  const auto path = std::filesystem::temp_directory_path() / "coulomb2d-valid-scene.toml";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << "[system]\nmu_k = 0.1\n[forcing.x]\nbeta = 1\nOmega = 0.5\n";
+  }
+  const c2::Scene s = c2::read_scene(path);
+  EXPECT_EQ(s.source, path);
+  EXPECT_EQ(s.system.mu_k, 0.1);
+  std::filesystem::remove(path);
+}
