@@ -27,7 +27,7 @@ std::vector<double> free_decay_extremes(double x0, double xi, double mu_k, doubl
   // motion never stops: cap the list.
   for (int n = 0; n < 100000; ++n) {
     const double xn = x.back();
-    const double next = std::copysign(mu_k - (std::abs(xn) - mu_k) * q, xn);
+    const double next = (xn > 0.0 ? 1.0 : -1.0) * (mu_k - (std::abs(xn) - mu_k) * q);
     x.push_back(next);
     if (std::abs(next) <= mu_s) break;
   }

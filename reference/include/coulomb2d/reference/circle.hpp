@@ -11,7 +11,8 @@ struct Circle {
   bool moves;    ///< from rest at the origin the mass breaks away: beta > mu_s (|F_in| = beta)
   bool exists;   ///< the circle exists: beta > mu_k (a positive root A); never at xi = 0, Omega = 1
   double radius; ///< A (0 when beta <= mu_k; inf at xi = 0, Omega = 1: unbounded growth)
-  double phase;  ///< delta in (0, pi): lag of the position behind the force (NaN: no circle)
+  double phase;  ///< delta in [0, pi] (inside when xi > 0 or mu_k > 0): lag behind the force (NaN:
+                 ///< no circle)
 };
 
 /// The circle's radius and lag (the quadratic above), existence and permanent stick from rest.
