@@ -1,0 +1,96 @@
+#pragma once
+// Shared pieces of the exact isotropic Coulomb model (../shared/PHYSICS.md, "The exact isotropic
+// Coulomb law"): the input force (Eq. 23), the stop decision (stick or instant reversal), the
+// breakaway search, and the bookkeeping of samples, events, stick intervals and chattering that
+// the event-driven 2-D solver, the analytic 1-D solver and Moreau-Jean share.
+// Light on purpose: the root finders and integrators stay in the solvers' .cpp files.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "coulomb2d/scene.hpp"
+#include "coulomb2d/solution.hpp"
+#include "coulomb2d/solve.hpp"
+
+namespace coulomb2d::exact {
+
+/// Eq. (23): F_in = F(t) - xi v - q, per axis.
+inline Vec2 input_force(const System& s, Vec2 F, Vec2 q, Vec2 v) {
+  return {F.x - s.xi_x * v.x - q.x, F.y - s.xi_y * v.y - q.y};
+}
+
+/// The spacing of the output grid: 1/64 of the shortest of the forcing periods and of the
+/// natural period 2 pi. It keeps the quintic Hermite dense output (trajectory.hpp) at ~1e-11.
+double output_step(const Scene&);
+
+/// The decision at a stop (v = 0) with input force F_in whose rate (at the fixed position) is
+/// dF_in: an instant reversal when |F_in| > mu_s, or when |F_in| equals mu_s to round-off
+/// (relative 64 eps) and is increasing; otherwise the mass sticks.
+bool stop_is_reversal(Vec2 F_in, Vec2 dF_in, double mu_s);
+
+/// The first strict upward zero crossing of g in (t0, t1]: g is sampled with a spacing of at most
+/// h, a local maximum between two samples (a + to - sign change of dg) is located and checked so
+/// that a short excursion above zero is not missed, and the crossing is refined with TOMS 748 to
+/// 1e-14 + 4 ulp in time. A start value g(t0) >= 0 is never a crossing (strict sign change), so
+/// an event just handled at t0 is not found again. `calls` counts evaluations of g and dg.
+std::optional<double> find_upcrossing(const std::function<double(double)>& g,
+                                      const std::function<double(double)>& dg, double t0, double t1,
+                                      double h, std::int64_t& calls);
+
+/// The breakaway time of a mass stuck at q_s from t0: the first upward crossing of
+/// |F(t) - q_s|^2 - mu_s^2 in (t0, t1] (find_upcrossing with spacing h); nullopt when it stays
+/// stuck (also decided at once when |q_s| + |F|_max < mu_s, a bound that holds for all t).
+std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu_s, double t0,
+                                     double t1, double h, std::int64_t& calls);
+
+/// Fills a Solution: samples (from SolveOptions::record_from on), events with the two samples
+/// before and after, stick intervals, and the chatter guard.
+class Recorder {
+public:
+  /// Events more than `chatter_events` within `chatter_span` of time: chattering.
+  static constexpr int chatter_events = 1000;
+  static constexpr double chatter_span = 1e-9;
+  /// An absolute bound on the number of events of one run.
+  static constexpr std::int64_t event_budget = 50'000'000;
+
+  Recorder(Solution& sol, const SolveOptions& options)
+      : sol_(sol), record_from_(options.record_from) {}
+
+  /// The sample of a sliding state: friction mu_k e with e = v/|v| (or F_in/|F_in| at v = 0).
+  static Sample slip_sample(const Scene&, double t, const State& s, Vec2 direction);
+  /// The sample of a stuck state: v = 0, accel = 0, friction = F_in.
+  static Sample stick_sample(const Scene&, double t, Vec2 q);
+
+  void sample(const Sample& s);
+  /// Records an event (always) and its before/after samples (from record_from on). Returns false
+  /// when the chatter guard or the event budget fired: the solution's status is then set.
+  bool event(EventKind kind, const Sample& before, const Sample& after);
+  /// A stick interval; kept only when it has positive length.
+  void stick(double begin, double end, Vec2 q);
+  void fail(Status status, std::string message);
+
+private:
+  Solution& sol_;
+  double record_from_;
+  std::vector<double> ring_; // the last chatter_events event times
+  std::size_t next_ = 0;
+};
+
+/// The direction of friction for a mass at rest: F_in/|F_in| (zero vector when F_in = 0).
+inline Vec2 unit_or_zero(Vec2 a) {
+  const double n = norm(a);
+  return n > 0.0 ? a / n : Vec2{};
+}
+
+/// Diagnostics of the 2-D event solver: the approach phases (in the variable sigma, see
+/// exact_event.cpp), their accepted steps, and the stops they ended in.
+struct EventDiagnostics {
+  std::int64_t approaches = 0;
+  std::int64_t approach_steps = 0;
+  std::int64_t stops = 0;
+};
+/// solve_exact_event with its diagnostics.
+Solution solve_exact_event(const Scene&, const SolveOptions&, EventDiagnostics&);
+
+} // namespace coulomb2d::exact

@@ -1,0 +1,592 @@
+// The exact isotropic Coulomb model (PHYSICS.md): the pieces shared by its solvers
+// (exact_model.hpp) and the 2-D event-driven solver solve_exact_event.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include <boost/math/tools/toms748_solve.hpp>
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
+
+#include "coulomb2d/exact_model.hpp"
+
+namespace coulomb2d::exact {
+
+namespace {
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+// TOMS 748 stops when the bracket is below 1e-14 + 4 ulp of the time.
+struct TimeTolerance {
+  bool operator()(double a, double b) const {
+    return std::abs(b - a) <= 1e-14 + 4.0 * eps * std::max(std::abs(a), std::abs(b));
+  }
+};
+
+// The root of f in [a, b] with f(a) < 0 < f(b) or f(a) > 0 > f(b): the midpoint of the final
+// bracket of TOMS 748.
+template <class F> double bracketed_root(F&& f, double a, double b, double fa, double fb) {
+  if (fa == 0.0) return a;
+  if (fb == 0.0) return b;
+  std::uintmax_t iterations = 200;
+  const auto r = boost::math::tools::toms748_solve(f, a, b, fa, fb, TimeTolerance{}, iterations);
+  // The side with the sign of f(b): the root is reached, never left behind.
+  return r.second;
+}
+} // namespace
+
+double output_step(const Scene& scene) {
+  double T = 2.0 * std::numbers::pi; // the natural period
+  const double w = scene.forcing.max_frequency();
+  if (w > 0.0) T = std::min(T, 2.0 * std::numbers::pi / w);
+  return T / 64.0;
+}
+
+bool stop_is_reversal(Vec2 F_in, Vec2 dF_in, double mu_s) {
+  const double f = norm(F_in);
+  if (std::abs(f - mu_s) <= 64.0 * eps * std::max(1.0, mu_s)) return dot(F_in, dF_in) > 0.0;
+  return f > mu_s;
+}
+
+std::optional<double> find_upcrossing(const std::function<double(double)>& g,
+                                      const std::function<double(double)>& dg, double t0, double t1,
+                                      double h, std::int64_t& calls) {
+  if (!(t1 > t0)) return std::nullopt;
+  const auto n = static_cast<std::int64_t>(std::ceil((t1 - t0) / h));
+  double a = t0, ga = g(a), da = dg(a);
+  calls += 2;
+  for (std::int64_t k = 1; k <= n; ++k) {
+    const double b = k == n ? t1 : t0 + static_cast<double>(k) * (t1 - t0) / static_cast<double>(n);
+    const double gb = g(b), db = dg(b);
+    calls += 2;
+    if (ga < 0.0 && gb >= 0.0) {
+      return bracketed_root(
+          [&](double t) {
+            ++calls;
+            return g(t);
+          },
+          a, b, ga, gb);
+    }
+    if (ga < 0.0 && da > 0.0 && db < 0.0) { // a local maximum in (a, b): does it reach zero?
+      const double tm = bracketed_root(
+          [&](double t) {
+            ++calls;
+            return dg(t);
+          },
+          a, b, da, db);
+      const double gm = g(tm);
+      ++calls;
+      if (gm >= 0.0)
+        return bracketed_root(
+            [&](double t) {
+              ++calls;
+              return g(t);
+            },
+            a, tm, ga, gm);
+    }
+    a = b;
+    ga = gb;
+    da = db;
+  }
+  return std::nullopt;
+}
+
+std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu_s, double t0,
+                                     double t1, double h, std::int64_t& calls) {
+  const double F_max = std::hypot(forcing.x.amplitude_bound(), forcing.y.amplitude_bound());
+  if (norm(q_s) + F_max < mu_s * (1.0 - 1e-12)) return std::nullopt; // |F - q_s| < mu_s always
+  const auto g = [&](double t) {
+    const Vec2 f = forcing.value(t) - q_s;
+    return dot(f, f) - mu_s * mu_s;
+  };
+  const auto dg = [&](double t) { return 2.0 * dot(forcing.value(t) - q_s, forcing.rate(t)); };
+  return find_upcrossing(g, dg, t0, t1, h, calls);
+}
+
+Sample Recorder::slip_sample(const Scene& scene, double t, const State& s, Vec2 direction) {
+  Sample out;
+  out.t = t;
+  out.state = s;
+  const Vec2 F_in = input_force(scene.system, scene.forcing.value(t), position(s), velocity(s));
+  out.friction = scene.system.mu_k * direction;
+  out.accel = F_in - out.friction;
+  out.theta = norm(direction) > 0.0 ? std::atan2(direction.y, direction.x)
+                                    : std::numeric_limits<double>::quiet_NaN();
+  out.mode = Mode::slip;
+  return out;
+}
+
+Sample Recorder::stick_sample(const Scene& scene, double t, Vec2 q) {
+  Sample out;
+  out.t = t;
+  out.state = make_state(q, {});
+  out.friction = scene.forcing.value(t) - q;
+  out.accel = {};
+  out.theta = norm(out.friction) > 0.0 ? std::atan2(out.friction.y, out.friction.x)
+                                       : std::numeric_limits<double>::quiet_NaN();
+  out.mode = Mode::stick;
+  return out;
+}
+
+void Recorder::sample(const Sample& s) {
+  if (s.t < record_from_) return;
+  if (!sol_.samples.empty() && s.t < sol_.samples.back().t) return; // keep time order
+  sol_.samples.push_back(s);
+}
+
+bool Recorder::event(EventKind kind, const Sample& before, const Sample& after) {
+  sol_.events.push_back({kind, after.t, position(after.state)});
+  ++sol_.stats.events;
+  sample(before);
+  sample(after);
+  if (ring_.size() < static_cast<std::size_t>(chatter_events) + 1) {
+    ring_.push_back(after.t);
+  } else {
+    ring_[next_] = after.t;
+    next_ = (next_ + 1) % ring_.size();
+  }
+  if (ring_.size() == static_cast<std::size_t>(chatter_events) + 1) {
+    const double oldest = ring_[next_]; // the ring holds the last chatter_events + 1 times
+    if (after.t - oldest <= chatter_span) {
+      fail(Status::chattering, std::to_string(chatter_events + 1) + " events within " +
+                                   std::to_string(after.t - oldest) + " (bound " +
+                                   std::to_string(chatter_span) +
+                                   ") at t = " + std::to_string(after.t));
+      return false;
+    }
+  }
+  if (sol_.stats.events > event_budget) {
+    fail(Status::chattering, "event budget of " + std::to_string(event_budget) + " exceeded");
+    return false;
+  }
+  return true;
+}
+
+void Recorder::stick(double begin, double end, Vec2 q) {
+  if (end > begin) sol_.stick_intervals.push_back({begin, end, q});
+}
+
+void Recorder::fail(Status status, std::string message) {
+  sol_.status = status;
+  sol_.message = std::move(message);
+}
+
+} // namespace coulomb2d::exact
+
+// g++ 12 reports the uninitialised scratch arrays of odeint's Runge-Kutta steppers when the
+// controlled stepper copies them at construction (they are written before they are read).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+
+namespace coulomb2d {
+
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using exact::Recorder;
+using State5 = std::array<double, 5>; // (t - t_base, x, y, x', y') of the approach phase
+
+constexpr double eps2 = std::numeric_limits<double>::epsilon();
+
+/// The slip right-hand side in time t, Eqs. (10)-(11) with F_mu = mu_k v/|v|; at v = 0 (the start
+/// of a slide) the friction direction is F_in/|F_in|. Within one step the friction direction is
+/// continued smoothly through a stop: e = sgn(v.v_ref) v/|v| with v_ref the velocity at the step
+/// start (F_in/|F_in| from rest). Before the stop this is the law itself; past it, it is the slide
+/// continued with the friction it had (in 1-D: the closed-form slide continued past z' = 0), so a
+/// single step of length tau is a smooth function of tau whose v.v_ref has a simple root at the
+/// stop, which TOMS 748 locates.
+struct SlipSystem {
+  const Scene* scene;
+  std::int64_t* calls;
+  Vec2 v_ref;
+  void operator()(const State& s, State& ds, double t) const {
+    ++*calls;
+    const Vec2 v = velocity(s);
+    const Vec2 F_in = exact::input_force(scene->system, scene->forcing.value(t), position(s), v);
+    const double sp = norm(v);
+    Vec2 e = sp > 0.0 ? v / sp : exact::unit_or_zero(F_in);
+    if (dot(v, v_ref) < 0.0) e = -e;
+    const Vec2 a = F_in - scene->system.mu_k * e;
+    ds = {v.x, v.y, a.x, a.y};
+  }
+};
+
+/// The same slide in the variable sigma with dt/dsigma = |v| (the approach to a stop): with
+/// v = |v| e the speed obeys d|v|/dt = F_in.e - mu_k and the direction de/dt = F_in,perp/|v|,
+/// which is singular at the stop (the (t* - t)^p terms). In sigma the system
+///   dt/dsigma = |v|,  dq/dsigma = |v| v,  dv/dsigma = |v| F_in - mu_k v
+/// is smooth: the stop becomes an equilibrium approached exponentially at the rate
+/// mu_k - F_in.e, and a fixed-accuracy step covers a fixed fraction of the remaining speed.
+struct ApproachSystem {
+  const Scene* scene;
+  double t_base;
+  std::int64_t* calls;
+  void operator()(const State5& u, State5& du, double /*sigma*/) const {
+    ++*calls;
+    const Vec2 q{u[1], u[2]}, v{u[3], u[4]};
+    const double t = t_base + u[0];
+    const Vec2 F_in = exact::input_force(scene->system, scene->forcing.value(t), q, v);
+    const double sp = norm(v);
+    const Vec2 dv = sp * F_in - scene->system.mu_k * v;
+    du = {sp, sp * v.x, sp * v.y, dv.x, dv.y};
+  }
+};
+
+bool finite(const State& s) {
+  return std::all_of(s.begin(), s.end(), [](double a) { return std::isfinite(a); });
+}
+
+Vec2 direction_of(Vec2 v, Vec2 at_rest) {
+  const double sp = norm(v);
+  return sp > 0.0 ? v / sp : at_rest;
+}
+
+template <class F> double root_on(F&& f, double a, double b, double fa, double fb) {
+  if (fa == 0.0) return a;
+  if (fb == 0.0) return b;
+  std::uintmax_t it = 200;
+  struct Tol {
+    bool operator()(double x, double y) const {
+      return std::abs(y - x) <= 1e-15 * std::max(std::abs(x), std::abs(y)) + 1e-300;
+    }
+  };
+  return boost::math::tools::toms748_solve(f, a, b, fa, fb, Tol{}, it).second;
+}
+
+enum class SlideEnd { end, stop, failed };
+
+/// The event-driven solver: a slide is a sequence of controlled Runge-Kutta-Fehlberg 7(8) steps
+/// in t, switched to the sigma form (ApproachSystem) when the speed is predicted to reach zero
+/// soon, and back when the speed grows again; a stick phase is a breakaway search.
+class EventSolver {
+public:
+  EventSolver(const Scene& scene, const SolveOptions& options, exact::EventDiagnostics* diag)
+      : scene_(scene), options_(options), diag_(diag), rec_(sol_, options),
+        t_end_(run_duration(scene)), h_out_(exact::output_step(scene)),
+        rtol_(effective_rtol(scene.run)), atol_(effective_atol(scene.run)) {
+    sol_.solver = "exact/event-2d";
+    sol_.exact_stick = true;
+    sol_.t_begin = std::max(0.0, options.record_from);
+  }
+
+  Solution run() {
+    double t = 0.0;
+    State x = scene_.start;
+    const System& sys = scene_.system;
+    bool stuck = false;
+    Vec2 e0{}; // the direction of a slide that starts from rest
+    if (norm(velocity(x)) == 0.0) {
+      const Vec2 q = position(x);
+      const Vec2 F_in = scene_.forcing.value(0.0) - q;
+      if (exact::stop_is_reversal(F_in, scene_.forcing.rate(0.0), sys.mu_s)) {
+        e0 = exact::unit_or_zero(F_in);
+        if (!rec_.event(EventKind::breakaway, Recorder::stick_sample(scene_, 0.0, q),
+                        Recorder::slip_sample(scene_, 0.0, x, e0)))
+          return finish(t);
+      } else {
+        stuck = true;
+        rec_.sample(Recorder::stick_sample(scene_, 0.0, q));
+      }
+    } else {
+      rec_.sample(Recorder::slip_sample(scene_, 0.0, x, direction_of(velocity(x), {})));
+    }
+    dt_ = h_out_ / 8.0;
+    while (t < t_end_) {
+      if (stuck) {
+        const Vec2 q = position(x);
+        const auto tb = exact::find_breakaway(scene_.forcing, q, sys.mu_s, t, t_end_, h_out_,
+                                              sol_.stats.rhs_calls);
+        const double t_stop = tb.value_or(t_end_);
+        for (double tk = (std::floor(t / h_out_) + 1.0) * h_out_; tk < t_stop; tk += h_out_)
+          rec_.sample(Recorder::stick_sample(scene_, tk, q));
+        rec_.stick(t, t_stop, q);
+        if (!tb) {
+          rec_.sample(Recorder::stick_sample(scene_, t_end_, q));
+          t = t_end_;
+          break;
+        }
+        t = *tb;
+        e0 = exact::unit_or_zero(scene_.forcing.value(t) - q);
+        stuck = false;
+        if (!rec_.event(EventKind::breakaway, Recorder::stick_sample(scene_, t, q),
+                        Recorder::slip_sample(scene_, t, x, e0)))
+          return finish(t);
+        continue;
+      }
+      const SlideEnd end = slide(x, t, e0);
+      if (end == SlideEnd::failed) return finish(t);
+      if (end == SlideEnd::end) break;
+      // a stop at (t, q): stick, or an instant reversal along F_in
+      const Vec2 q = position(x);
+      const Vec2 F_in = scene_.forcing.value(t) - q;
+      const Sample before = Recorder::slip_sample(scene_, t, x, last_direction_);
+      if (exact::stop_is_reversal(F_in, scene_.forcing.rate(t), sys.mu_s)) {
+        e0 = exact::unit_or_zero(F_in);
+        if (!rec_.event(EventKind::reversal, before, Recorder::slip_sample(scene_, t, x, e0)))
+          return finish(t);
+      } else {
+        stuck = true;
+        if (!rec_.event(EventKind::stop, before, Recorder::stick_sample(scene_, t, q)))
+          return finish(t);
+      }
+    }
+    return finish(t);
+  }
+
+private:
+  Solution finish(double t) {
+    sol_.t_end = t;
+    return std::move(sol_);
+  }
+
+  bool count_step(double t) {
+    ++sol_.stats.steps;
+    if (options_.progress && sol_.stats.steps % 256 == 0)
+      options_.progress(std::min(1.0, t / t_end_));
+    if (sol_.stats.steps > scene_.run.max_steps) {
+      rec_.fail(Status::step_budget, "step budget of " + std::to_string(scene_.run.max_steps) +
+                                         " exceeded at t = " + std::to_string(t));
+      return false;
+    }
+    return true;
+  }
+
+  bool underflow(double t, double dt) {
+    if (dt > 16.0 * eps2 * std::max(1.0, std::abs(t))) return false;
+    rec_.fail(Status::step_underflow,
+              "step size " + std::to_string(dt) + " at t = " + std::to_string(t));
+    return true;
+  }
+
+  // A slide from (x, t), with e0 the start direction if v = 0. Returns at the end of the run, or
+  // at a stop with x = (q*, 0) and t = t*.
+  SlideEnd slide(State& x, double& t, Vec2 e0) {
+    const Scene& sc = scene_;
+    SlipSystem sys{&sc, &sol_.stats.rhs_calls, e0};
+    auto stepper = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>>(
+        odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
+            atol_, rtol_, 1.0, 1.0));
+    odeint::runge_kutta_fehlberg78<State> single;
+    v_peak_ = norm(velocity(x));
+    while (t < t_end_) {
+      const Vec2 v0 = velocity(x);
+      const double sp = norm(v0);
+      v_peak_ = std::max(v_peak_, sp);
+      sys.v_ref = sp > 0.0 ? v0 : e0;
+      State a0;
+      sys(x, a0, t);
+      const Vec2 e = direction_of(v0, e0);
+      last_direction_ = e;
+      const Vec2 acc{a0[ivx], a0[ivy]};
+      const double sdot = dot(acc, e);
+      // The approach guard: the speed is predicted to vanish within a few steps while the
+      // direction still turns (|v| sin(angle to F_in) above atol): the (t* - t)^p terms would
+      // make the steps in t collapse, so the approach continues in sigma. A straight approach
+      // (collinear, or the angle converged below atol) stays in t and is located by the root.
+      if (sp > 0.0 && sdot < 0.0 && sp / -sdot < approach_factor * std::max(dt_, h_out_)) {
+        const Vec2 F_in = acc + sc.system.mu_k * e;
+        const double nf = norm(F_in);
+        const double turning = nf > 0.0 ? sp * std::abs(cross(e, F_in)) / nf : sp;
+        if (turning > atol_) {
+          const SlideEnd r = approach(x, t);
+          if (r != SlideEnd::end || t >= t_end_) return r;
+          continue; // the speed grows again (a sharp turn), or the direction has converged
+        }
+      }
+      double dt = std::min(dt_, t_end_ - t);
+      const bool to_end = dt == t_end_ - t;
+      State x1;
+      double t1 = t;
+      const auto res = stepper.try_step(sys, x, t1, x1, dt);
+      if (res == odeint::fail) {
+        ++sol_.stats.rejected;
+        dt_ = dt;
+        if (underflow(t, dt)) return SlideEnd::failed;
+        continue;
+      }
+      if (!finite(x1)) {
+        rec_.fail(Status::non_finite, "non-finite state at t = " + std::to_string(t1));
+        return SlideEnd::failed;
+      }
+      // The signed surrogate v(t1).v_ref: a strict sign change means the step crossed a stop
+      // (or turned by more than 90 degrees). Locate the root of v(tau).v_ref on the fresh single
+      // step of length tau from (x, t) (TOMS 748, to ~1e-15 in tau); a stop if |v| there is at
+      // round-off of the slide's speed, else a sharp turn: retry with a shorter step.
+      std::optional<double> t_stop;
+      State x_stop{};
+      if (dot(velocity(x1), sys.v_ref) <= 0.0) {
+        const auto phi = [&](double tau) {
+          State y;
+          single.do_step(sys, x, t, y, tau);
+          return dot(velocity(y), sys.v_ref);
+        };
+        const double h1 = t1 - t;
+        const double f1 = phi(h1);
+        const double f0 = sp > 0.0 ? sp * sp : 0.0;
+        double tau = h1;
+        if (f0 > 0.0 && f1 <= 0.0) tau = root_on(phi, 0.0, h1, f0, f1);
+        single.do_step(sys, x, t, x_stop, tau);
+        if (f0 > 0.0 && f1 <= 0.0 && norm(velocity(x_stop)) <= stop_check * v_peak_) {
+          t_stop = t + tau;
+          if (diag_) ++diag_->stops;
+        } else {
+          ++sol_.stats.rejected;
+          dt_ = 0.5 * (f0 > 0.0 && f1 <= 0.0 ? tau : h1);
+          if (underflow(t, dt_)) return SlideEnd::failed;
+          continue;
+        }
+      }
+      if (!count_step(t_stop.value_or(t1))) return SlideEnd::failed;
+      // output: the grid times inside the step from fresh single steps, then the step's end
+      const double t_last = t_stop.value_or(t1);
+      for (double tk = (std::floor(t / h_out_) + 1.0) * h_out_; tk < t_last; tk += h_out_) {
+        State y;
+        single.do_step(sys, x, t, y, tk - t);
+        rec_.sample(Recorder::slip_sample(sc, tk, y, direction_of(velocity(y), e0)));
+      }
+      if (t_stop) {
+        if (*t_stop >= t_end_) { // (only when the stop falls within round-off of t_end)
+          x = x_stop;
+          t = t_end_;
+          return SlideEnd::end;
+        }
+        last_direction_ = direction_of(velocity(x_stop), last_direction_);
+        x = make_state(position(x_stop), {});
+        t = *t_stop;
+        dt_ = std::max(dt, h_out_ / 8.0);
+        return SlideEnd::stop;
+      }
+      x = x1;
+      t = to_end ? t_end_ : t1;
+      dt_ = dt;
+      rec_.sample(Recorder::slip_sample(sc, t, x, direction_of(velocity(x), e0)));
+    }
+    return SlideEnd::end;
+  }
+
+  // The approach phase in sigma. Ends at a stop (|v| below round-off of the slide's peak speed),
+  // when the speed grows again, or at the end of the run.
+  SlideEnd approach(State& x, double& t) {
+    const Scene& sc = scene_;
+    ApproachSystem sys{&sc, t, &sol_.stats.rhs_calls};
+    auto stepper = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State5>>(
+        odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
+            atol_, rtol_, 1.0, 1.0));
+    odeint::runge_kutta_fehlberg78<State5> single;
+    State5 u{0.0, x[ix], x[iy], x[ivx], x[ivy]};
+    double sigma = 0.0;
+    double dsigma = std::min(dt_, h_out_) / norm(velocity(x));
+    const double s_stop = stop_speed * v_peak_;
+    if (diag_) ++diag_->approaches;
+    const auto to_state = [](const State5& w) { return State{w[1], w[2], w[3], w[4]}; };
+    while (true) {
+      const double sp = std::hypot(u[3], u[4]);
+      dsigma = std::min(dsigma, h_out_ / sp); // output spacing: dt = |v| dsigma <= h_out
+      State5 u1;
+      double s1 = sigma, ds = dsigma;
+      const auto res = stepper.try_step(sys, u, s1, u1, ds);
+      if (res == odeint::fail) {
+        ++sol_.stats.rejected;
+        dsigma = ds;
+        if (ds * sp <= 16.0 * eps2 * std::max(1.0, std::abs(t))) {
+          rec_.fail(Status::step_underflow, "approach step underflow at t = " + std::to_string(t));
+          return SlideEnd::failed;
+        }
+        continue;
+      }
+      if (!std::all_of(u1.begin(), u1.end(), [](double a) { return std::isfinite(a); })) {
+        rec_.fail(Status::non_finite, "non-finite state at t = " + std::to_string(t));
+        return SlideEnd::failed;
+      }
+      if (sys.t_base + u1[0] >= t_end_) { // the run ends inside this step: land on t_end
+        const double target = t_end_ - sys.t_base;
+        const auto g = [&](double d) {
+          State5 w;
+          single.do_step(sys, u, sigma, w, d);
+          return w[0] - target;
+        };
+        const double d = root_on(g, 0.0, s1 - sigma, u[0] - target, u1[0] - target);
+        single.do_step(sys, u, sigma, u1, d);
+        if (!count_step(t_end_)) return SlideEnd::failed;
+        x = to_state(u1);
+        t = t_end_;
+        rec_.sample(Recorder::slip_sample(sc, t, x, direction_of(velocity(x), last_direction_)));
+        return SlideEnd::end;
+      }
+      if (u1[3] * u[3] + u1[4] * u[4] <= 0.0) { // v never passes 0 in sigma: an inaccurate step
+        ++sol_.stats.rejected;
+        dsigma = 0.5 * (s1 - sigma);
+        continue;
+      }
+      if (!count_step(sys.t_base + u1[0])) return SlideEnd::failed;
+      if (diag_) ++diag_->approach_steps;
+      u = u1;
+      sigma = s1;
+      dsigma = ds;
+      x = to_state(u);
+      t = sys.t_base + u[0];
+      const Vec2 v = velocity(x);
+      const double sp1 = norm(v);
+      const Vec2 e = v / sp1;
+      last_direction_ = e;
+      const Vec2 F_in = exact::input_force(sc.system, sc.forcing.value(t), position(x), v);
+      const double rate = sc.system.mu_k - dot(F_in, e); // -d|v|/dt
+      if (sp1 <= s_stop && rate > 0.0) {
+        // The stop: the remaining time |v|/rate and distance |v|^2/(2 rate) to first order,
+        // both below round-off of the time and speed scales.
+        const double t_star = t + sp1 / rate;
+        if (t_star > t) rec_.sample(Recorder::slip_sample(sc, t, x, e));
+        if (t_star >= t_end_) {
+          t = t_end_;
+          return SlideEnd::end;
+        }
+        t = t_star;
+        const Vec2 q = position(x) + (0.5 * sp1 * sp1 / rate) * e;
+        x = make_state(q, {});
+        if (diag_) ++diag_->stops;
+        dt_ = std::max(dt_, h_out_ / 8.0);
+        return SlideEnd::stop;
+      }
+      rec_.sample(Recorder::slip_sample(sc, t, x, e));
+      const double nf = norm(F_in);
+      const double turning = nf > 0.0 ? sp1 * std::abs(cross(e, F_in)) / nf : sp1;
+      if (rate < 0.0 || turning <= 0.1 * atol_) {
+        // the speed grows again, or the direction has converged (the (t* - t)^p terms are
+        // below atol): leave the approach, the steps in t locate the stop by the root
+        dt_ = std::max(sp1 * dsigma, 1e-6 * h_out_);
+        return SlideEnd::end;
+      }
+    }
+  }
+
+  static constexpr double approach_factor = 4.0;
+  static constexpr double stop_speed = 1e-14; // relative to the slide's peak speed
+  static constexpr double stop_check = 1e-6;  // |v| at a located root: a stop, not a turn
+
+  const Scene& scene_;
+  const SolveOptions& options_;
+  exact::EventDiagnostics* diag_;
+  Solution sol_;
+  Recorder rec_;
+  double t_end_, h_out_, rtol_, atol_;
+  double dt_ = 0.0;
+  double v_peak_ = 0.0;
+  Vec2 last_direction_{};
+};
+
+} // namespace
+
+Solution solve_exact_event(const Scene& scene, const SolveOptions& options) {
+  return EventSolver(scene, options, nullptr).run();
+}
+
+namespace exact {
+Solution solve_exact_event(const Scene& scene, const SolveOptions& options,
+                           EventDiagnostics& diag) {
+  diag = {};
+  return EventSolver(scene, options, &diag).run();
+}
+} // namespace exact
+
+} // namespace coulomb2d
