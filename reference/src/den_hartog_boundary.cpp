@@ -48,7 +48,8 @@ BoundaryPoint den_hartog_boundary_point(double Omega, double xi) {
   // Which condition fails just above: at a relative offset 1e-9, far above round-off (at one ulp
   // above, conditions (2) and (3) coincide when (3) binds and round-off decides).
   const DenHartog above = at_ratio(Omega, xi, std::max(hi, lo * (1.0 + 1e-9) + 1e-12));
-  return {lo, above.failed_condition, !above.turning_ok};
+  return {lo, above.failed_condition,
+          above.failed_condition != DenHartogFailure::root && !above.turning_ok};
 }
 
 double den_hartog_boundary(double Omega, double xi) {
@@ -78,7 +79,7 @@ std::vector<BoundaryRow> den_hartog_chart(const std::vector<double>& Omegas,
 
 std::vector<BoundaryRow> den_hartog_chart() {
   std::vector<double> Omegas;
-  for (int i = 0; i <= 56; ++i) Omegas.push_back(0.2 + 0.05 * i);
+  for (int i = 0; i <= 56; ++i) Omegas.push_back((20.0 + 5.0 * i) / 100.0);
   return den_hartog_chart(Omegas, {0.0, 0.1, 0.5, 1.0});
 }
 
