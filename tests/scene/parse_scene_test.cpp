@@ -420,3 +420,35 @@ TEST(ReadScene, ReadsAValidFile) {
   EXPECT_EQ(s.system.mu_k, 0.1);
   std::filesystem::remove(path);
 }
+
+// The guard in front of toml++ (its 3.3.0 whitespace tables are undefined behaviour for some
+// non-ASCII code points) leaves valid TOML alone: non-ASCII text in strings and comments, every
+// kind of string, escapes, quotes inside multi-line strings, a byte order mark.
+TEST(ParseScene, NonAsciiInStringsAndComments) {
+  const c2::Scene s = parse("\xEF\xBB\xBF# Réglage — Fig. 6 ✓\n"
+                            "title = \"Caf\xC3\xA9 \\\"ü\\\" \\\\ ✓ # not a comment\"\n"
+                            "[system] # ü é\n"
+                            "mu_k = 0.4 # § ¶\n"
+                            "'mu_s' = 0.5\n"
+                            "[run]\n"
+                            "model = 'xia' # '''\n");
+  EXPECT_EQ(s.title, "Caf\xC3\xA9 \"ü\" \\ ✓ # not a comment");
+  EXPECT_EQ(s.system.mu_s, 0.5);
+  const c2::Scene ml =
+      parse("title = \"\"\"\nline ü \"quoted\" \"\"inner\"\" \\\n   x é\\u00e9 §\"\"\"\"\n"
+            "[system]\nmu_k = 0.1\n");
+  EXPECT_EQ(ml.title, "line ü \"quoted\" \"\"inner\"\" x é\xC3\xA9 §\"");
+  const c2::Scene lit = parse("title = '''\nü 'x' ''y'' \\ é''''\n[system]\nmu_k = 0.1\n");
+  EXPECT_EQ(lit.title, "ü 'x' ''y'' \\ é'");
+}
+
+TEST(ParseScene, NonAsciiWhereTomlppWouldMisbehave) {
+  EXPECT_EQ(error_key("[system]\nmu_k = 0.4\xCC\xAA\n"), "(syntax)");
+  EXPECT_EQ(error_key("\xCC\xAA"), "(syntax)");
+  EXPECT_EQ(error_key("[sys\xC3\xA9tem]\nmu_k = 0.4\n"), "(syntax)");
+  EXPECT_EQ(error_key("title = \"\"\"\\\n\xC2\xA7\"\"\"\n[system]\nmu_k = 0\n"), "(syntax)");
+  EXPECT_EQ(error_key("title = \"\"\"a\\ \xC2\xA7\"\"\"\n[system]\nmu_k = 0\n"), "(syntax)");
+  EXPECT_EQ(error_key("title = \"\"\"a\\\xC2\xA7\"\"\"\n[system]\nmu_k = 0\n"), "(syntax)");
+  const std::string what = error_text("[system]\nmu_k = 0.4 \xCC\xAA\n");
+  EXPECT_EQ(what.rfind("test.toml:2:12: (syntax)", 0), 0u) << what;
+}
