@@ -182,7 +182,9 @@ struct Context {
   // `rest` follows the key: " = VALUE: must be ..." or ": missing ...".
   [[noreturn]] void fail(const std::string& key, const std::string& rest,
                          const std::string& allowed = {}) const {
-    throw SceneError(file, key, prefix(key) + printable(key, 200) + rest, allowed);
+    // Keys from the file may be long or hold any character: key() is what the message shows.
+    const std::string shown = printable(key, 200);
+    throw SceneError(file, shown, prefix(key) + shown + rest, allowed);
   }
   void note(const std::string& key, const toml::source_region& r) { where.emplace(key, r.begin); }
 };
@@ -434,6 +436,9 @@ std::optional<Unsafe> unsafe_for_tomlplusplus(std::string_view s) {
   toml::source_position pos{1, 1};
   std::size_t i = 0;
   if (s.substr(0, 3) == "\xEF\xBB\xBF") i = 3; // a UTF-8 byte order mark is fine
+  if (s.substr(0, 2) == "\xFF\xFE" || s.substr(0, 2) == "\xFE\xFF")
+    return Unsafe{pos, "not valid TOML: the file starts with a UTF-16 byte order mark; TOML "
+                       "files are UTF-8"};
   // Advances over one byte, keeping the position in code points as toml++ counts them.
   const auto step = [&] {
     const auto u = static_cast<unsigned char>(s[i]);

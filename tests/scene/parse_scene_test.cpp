@@ -452,3 +452,18 @@ TEST(ParseScene, NonAsciiWhereTomlppWouldMisbehave) {
   const std::string what = error_text("[system]\nmu_k = 0.4 \xCC\xAA\n");
   EXPECT_EQ(what.rfind("test.toml:2:12: (syntax)", 0), 0u) << what;
 }
+
+// Found by fuzzing: a very long unknown key is cut in the message, and key() is what the message
+// shows (printable, cut), so that the message always contains key().
+TEST(ParseScene, LongAndStrangeKeysAreShownCut) {
+  const std::string long_key(300, 'H');
+  try {
+    parse("[" + long_key + "]\n");
+    FAIL();
+  } catch (const c2::SceneError& e) {
+    EXPECT_LE(e.key().size(), 203u);
+    EXPECT_EQ(e.key().rfind("HHHH", 0), 0u);
+    EXPECT_NE(std::string(e.what()).find(e.key()), std::string::npos);
+  }
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"a\\u0007b\" = 1\n"), "system.a\\x07b");
+}
