@@ -84,6 +84,11 @@ blockquote { margin: .5em 0; padding: .3em 1em; border-left: 4px solid var(--lin
 .problems { border: 2px solid var(--bad); background: var(--bad-bg); padding: .5em 1em; border-radius: 6px; }
 .counts span.verdict { margin-right: .6em; }
 details summary { cursor: pointer; color: #24527a; }
+table[data-table="errata"] { width: 100%; }
+table[data-table="errata"] td:nth-child(3) { width: 27%; }
+table[data-table="errata"] td:nth-child(4) { width: 38%; }
+table[data-table="errata"] td:nth-child(5) { width: 22%; }
+table[data-table="errata"] code { overflow-wrap: anywhere; }
 dl.meta { display: grid; grid-template-columns: max-content auto; gap: .15em 1em; }
 dl.meta dt { font-weight: 600; }
 dl.meta dd { margin: 0; }
@@ -413,7 +418,9 @@ class Report:
         src = lambda p: f"{src_name}#{p}"
         if title:
             self.doc.heading(min(4 + depth, 6), title, anchor=slug(f"{src_name}-{ptr}"), toc=False)
-        if scalar(value):
+        if isinstance(value, (list, dict)) and not value:
+            self.doc.para("(none)")
+        elif scalar(value):
             self.doc.table(["value"], [[Cell(value, src(ptr), key="value")]],
                            attrs={"data-table": "generic", "data-source": src_name})
         elif isinstance(value, list) and value and all(isinstance(r, dict) for r in value):
@@ -1112,7 +1119,7 @@ def environment(build: Path, source: Path) -> dict:
                 break
     except (OSError, ValueError):
         pass
-    machine = [("uname", " ".join(platform.uname())), ("processors (nproc)", str(os.cpu_count())),
+    machine = [("uname -a", run(["uname", "-a"]) or " ".join(platform.uname())), ("processors (nproc)", str(os.cpu_count())),
                ("CPU model", model), ("memory", mem), ("Python", platform.python_version())]
     revision = [("git revision", git_revision(source)),
                 ("date", _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC"))]
