@@ -20,10 +20,13 @@ set_tests_properties(report_browser PROPERTIES LABELS browser TIMEOUT 300 SKIP_R
 
 # Run after the reproductions (and the benchmark smoke run) that exist in this configuration.
 set(_report_inputs)
-foreach(t fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries)
-  if(TEST ${t})
-    list(APPEND _report_inputs ${t})
-  endif()
+# (issue 5 names the tests reproduction_<figure>; a plain <figure> is accepted too).
+foreach(fig fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries)
+  foreach(t ${fig} reproduction_${fig})
+    if(TEST ${t})
+      list(APPEND _report_inputs ${t})
+    endif()
+  endforeach()
 endforeach()
 if(_report_inputs)
   set_tests_properties(report_real report_browser PROPERTIES DEPENDS "${_report_inputs}")

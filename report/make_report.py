@@ -568,7 +568,7 @@ class Report:
             for s in scenes:
                 if isinstance(s, dict):
                     for k in s:
-                        if k not in cols:
+                        if k not in cols and not isinstance(s[k], (dict, list)):
                             cols.append(k)
             rows = []
             texts = []
@@ -593,6 +593,7 @@ class Report:
                         row.append(Cell(s[k], src("scenes", i, k), key=k))
                 rows.append(row)
             d.table(cols, rows, attrs={"data-table": "scenes", "data-figure": fn})
+            self.scene_readings(fn, scenes)
             seen = set()
             for rel, text in texts:
                 if rel in seen:
@@ -659,9 +660,55 @@ class Report:
                 self.generic(v, fn, pointer("convergence", k), labels.get(k, k))
         # everything else
         extra = [k for k in f if k not in KNOWN_KEYS and not k.startswith("_")]
+        simple = [k for k in extra if not isinstance(f[k], (dict, list))]
+        if simple:
+            d.heading(4, "other values", anchor=f"{fn}-other", toc=False)
+            d.table(["key", "value"], [[Cell(text=k), Cell(f[k], src(k), key=k)] for k in simple],
+                    attrs={"data-table": "generic", "data-source": fn})
         for k in extra:
-            self.generic(f[k], fn, pointer(k), k.replace("_", " "))
+            if k not in simple:
+                self.generic(f[k], fn, pointer(k), k.replace("_", " "))
         d.raw("</section>", None)
+
+    def scene_readings(self, fn: str, scenes: list):
+        """The nested parts of the scene entries (e.g. "summary"): one row per reading, one
+        column per scene; lists of objects (stick intervals) in collapsed tables below."""
+        flat: dict[str, dict[int, tuple[str, object]]] = {}
+        lists: list[tuple[str, str, object]] = []
+
+        def walk(i, v, key, ptr):
+            if isinstance(v, dict):
+                for k, x in v.items():
+                    walk(i, x, f"{key}.{k}" if key else k, pointer_join(ptr, k))
+            elif isinstance(v, list):
+                lists.append((f"{scenes[i].get('name', i)}: {key}", ptr, v))
+            else:
+                flat.setdefault(key, {})[i] = (ptr, v)
+
+        for i, sc in enumerate(scenes):
+            if isinstance(sc, dict):
+                for k, v in sc.items():
+                    if isinstance(v, (dict, list)):
+                        walk(i, v, "" if k == "summary" else k, pointer("scenes", i, k))
+        if not flat and not lists:
+            return
+        idx = [i for i, sc in enumerate(scenes) if isinstance(sc, dict)]
+        if flat:
+            rows = []
+            for key, per in flat.items():
+                row = [Cell(text=key)]
+                for i in idx:
+                    row.append(Cell(per[i][1], f"{fn}#{per[i][0]}", key=key) if i in per else Cell(text=""))
+                rows.append(row)
+            self.doc.heading(4, "What each scene's run gave", anchor=f"{fn}-scene-readings", toc=False)
+            self.doc.table(["reading"] + [str(scenes[i].get("name", i)) for i in idx], rows,
+                           attrs={"data-table": "scene-readings", "data-figure": fn})
+        for title, ptr, v in lists:
+            if not v:
+                continue
+            self.doc.raw(f"<details><summary>{esc(title)} ({len(v)})</summary>", None)
+            self.generic(v, fn, ptr, None)
+            self.doc.raw("</details>", None)
 
     def scene_file(self, folder: Path, name: str, fn: str) -> str | None:
         p = Path(name)
@@ -681,6 +728,8 @@ class Report:
             self.doc.para("This reproduction lists no checks.")
             return
         cols = ["name", "value", "expected", "tolerance", "verdict", "kind", "note"]
+        if any("relation" in c for c in checks):
+            cols.insert(3, "relation")
         extra = []
         for c in checks:
             extra += [k for k in c if k not in cols and k not in extra]
