@@ -1,0 +1,28 @@
+#pragma once
+// The entry points of the figure reproductions: each runs its scenes, checks itself, writes its
+// figures and results.json into options.out, and returns the exit code (0: no check failed).
+#include <string_view>
+
+#include "repro.hpp"
+
+namespace coulomb2d::repro {
+
+int reproduce_fig3(const ReproOptions&);
+int reproduce_fig4(const ReproOptions&);
+int reproduce_fig5(const ReproOptions&);
+int reproduce_fig6(const ReproOptions&);
+int reproduce_fig7(const ReproOptions&);
+int reproduce_fig8(const ReproOptions&);
+int reproduce_denhartog(const ReproOptions&);
+
+using FigureEntry = int (*)(const ReproOptions&);
+/// The entry point of a figure by name ("fig3" ... "fig8", "denhartog"); nullptr when unknown.
+FigureEntry find_figure(std::string_view name);
+/// "fig3 | fig4 | ... | denhartog"
+const char* figure_names();
+
+/// The command line of a figure executable: [--out DIR] [--full] [--scenes DIR]. Default out:
+/// `default_out`. Returns the exit code (2 on a bad command line, 3 on an exception).
+int figure_main(std::string_view figure, int argc, char** argv, const char* default_out);
+
+} // namespace coulomb2d::repro

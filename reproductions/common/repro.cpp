@@ -1,0 +1,613 @@
+// The shared machinery of the figure reproductions (repro.hpp).
+#include "repro.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "coulomb2d/scene_file.hpp"
+#include "coulomb2d/solve.hpp"
+#include "coulomb2d/trajectory.hpp"
+#include "coulomb2d/xia_model.hpp"
+
+#ifndef COULOMB2D_REPRO_SCENES
+#define COULOMB2D_REPRO_SCENES "reproductions/scenes"
+#endif
+
+namespace coulomb2d::repro {
+
+namespace {
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// JSON cannot hold NaN/Inf: nlohmann writes them as null, which is what we want.
+json num(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+} // namespace
+
+fs::path default_scenes_dir() {
+  return COULOMB2D_REPRO_SCENES;
+}
+
+std::string fmt(double v, int precision) {
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+  return buf;
+}
+
+double rel_err(double a, double b) {
+  return std::abs(a - b) / std::max(std::abs(b), std::numeric_limits<double>::min());
+}
+
+// ---- Results ---------------------------------------------------------------------------------
+
+Results::Results(std::string figure, std::string title, std::string caption, std::string summary,
+                 const ReproOptions& options)
+    : figure_(std::move(figure)), title_(std::move(title)), caption_(std::move(caption)),
+      summary_(std::move(summary)), options_(options), start_(std::chrono::steady_clock::now()) {
+  if (options_.scenes_dir.empty()) options_.scenes_dir = default_scenes_dir();
+  fs::create_directories(options_.out);
+  std::cout << "# " << figure_ << ": " << title_ << "\n# out: " << options_.out.string()
+            << (options_.full ? "  (full study)" : "") << "\n# name value tolerance verdict\n";
+}
+
+bool Results::record(const std::string& name, double value, double expected, const std::string& tol,
+                     double tol_value, const std::string& verdict, Kind kind,
+                     const std::string& note) {
+  const bool ok = verdict != "fail";
+  (ok ? passed_ : failed_)++;
+  std::cout << name << ' ' << fmt(value, 10) << ' ' << tol << ' ' << verdict << '\n';
+  checks_.push_back({{"name", name},
+                     {"value", num(value)},
+                     {"expected", num(expected)},
+                     {"tolerance", num(tol_value)},
+                     {"verdict", verdict},
+                     {"kind", kind == Kind::claim ? "claim" : "quantitative"},
+                     {"note", note}});
+  if (tol.rfind("<=", 0) == 0 || tol.rfind(">=", 0) == 0) checks_.back()["relation"] = tol;
+  return ok;
+}
+
+bool Results::check(const std::string& name, double value, double expected, double tolerance,
+                    Kind kind, const std::string& note) {
+  const bool ok = std::abs(value - expected) <= tolerance; // NaN fails
+  return record(name, value, expected, fmt(tolerance, 3), tolerance, ok ? "pass" : "fail", kind,
+                note);
+}
+
+bool Results::check_at_most(const std::string& name, double value, double bound, Kind kind,
+                            const std::string& note) {
+  const bool ok = value <= bound;
+  return record(name, value, bound, "<=" + fmt(bound, 4), 0.0, ok ? "pass" : "fail", kind, note);
+}
+
+bool Results::check_at_least(const std::string& name, double value, double bound, Kind kind,
+                             const std::string& note) {
+  const bool ok = value >= bound;
+  return record(name, value, bound, ">=" + fmt(bound, 4), 0.0, ok ? "pass" : "fail", kind, note);
+}
+
+bool Results::check_true(const std::string& name, bool value, Kind kind, const std::string& note) {
+  return check(name, value ? 1.0 : 0.0, 1.0, 0.0, kind, note);
+}
+
+bool Results::discrepancy(const std::string& name, double value, double pinned, double tolerance,
+                          const std::string& note) {
+  const bool same = std::abs(value - pinned) <= tolerance;
+  return record(name, value, pinned, fmt(tolerance, 3), tolerance,
+                same ? "documented-discrepancy" : "fail", Kind::claim, note);
+}
+
+void Results::claim(const std::string& claim, const std::string& paper, const std::string& ours,
+                    const std::string& verdict, const std::string& explanation) {
+  claims_.push_back({{"claim", claim},
+                     {"paper", paper},
+                     {"ours", ours},
+                     {"verdict", verdict},
+                     {"explanation", explanation}});
+  std::cout << "# claim: " << claim << " -- " << verdict << " (paper: " << paper
+            << "; ours: " << ours << ")\n";
+}
+
+void Results::assumption(const std::string& name, const json& value, const std::string& why,
+                         const std::string& sensitivity) {
+  assumptions_.push_back(
+      {{"name", name}, {"value", value}, {"why", why}, {"sensitivity", sensitivity}});
+}
+
+void Results::figure(const std::string& png, const std::string& svg, const std::string& caption) {
+  figures_.push_back({{"png", png}, {"svg", svg}, {"caption", caption}});
+}
+
+void Results::note(const std::string& line) {
+  std::cout << "# " << line << '\n';
+}
+
+int Results::finish() {
+  const double secs = seconds_since(start_);
+  json j = {{"figure", figure_},
+            {"title", title_},
+            {"caption", caption_},
+            {"summary_of_claim", summary_},
+            {"command", "coulomb2d reproduce " + figure_ + " --out " + options_.out.string() +
+                            (options_.full ? " --full" : "")},
+            {"full_study", options_.full},
+            {"scenes", scenes_},
+            {"assumptions", assumptions_},
+            {"checks", checks_},
+            {"claims", claims_},
+            {"figures", figures_},
+            {"convergence", convergence_},
+            {"readings", readings_},
+            {"timing_seconds", secs},
+            {"passed", passed_},
+            {"failed", failed_}};
+  for (auto& [k, v] : extra_.items()) j[k] = v;
+  const fs::path file = options_.out / "results.json";
+  {
+    std::ofstream f(file.string() + ".tmp");
+    f << j.dump(2) << '\n';
+  }
+  fs::rename(file.string() + ".tmp", file);
+  std::cout << "# time " << fmt(secs, 3) << " s; results: " << file.string() << '\n';
+  std::cout << passed_ << " passed, " << failed_ << " failed\n";
+  return failed_ == 0 ? 0 : 1;
+}
+
+// ---- scenes and runs -------------------------------------------------------------------------
+
+Scene load_scene(const ReproOptions& o, const std::string& file) {
+  return read_scene((o.scenes_dir.empty() ? default_scenes_dir() : o.scenes_dir) / file);
+}
+
+Scene with_model(Scene scene, Model model, std::optional<double> alpha) {
+  scene.run.model = model;
+  scene.run.method = Method::automatic;
+  if (alpha) scene.run.alpha = *alpha;
+  return scene;
+}
+
+Run run(const std::string& label, const Scene& scene, double keep_periods) {
+  Run r;
+  r.label = label;
+  r.scene = scene;
+  SolveOptions o;
+  const double T = statistics_period(scene).value_or(run_duration(scene));
+  o.record_from = std::max(0.0, run_duration(scene) - keep_periods * T);
+  const auto t0 = std::chrono::steady_clock::now();
+  r.sol = solve(scene, o);
+  r.seconds = seconds_since(t0);
+  r.an = analyse(scene, r.sol);
+  return r;
+}
+
+FrictionAt friction_at(const Scene& scene, double t, const State& s) {
+  const Vec2 F = scene.forcing.value(t), q = position(s), v = velocity(s);
+  if (scene.run.model == Model::exact) {
+    const Vec2 Fin = input_force(scene.system, F, q, v);
+    const double speed = norm(v);
+    if (speed > 0) return {scene.system.mu_k * (v / speed), std::atan2(v.y, v.x), Fin};
+    const double m = norm(Fin);
+    const double th = m > 0 ? std::atan2(Fin.y, Fin.x) : nan;
+    if (m <= scene.system.mu_s) return {Fin, th, Fin};
+    return {scene.system.mu_k * (Fin / m), th, Fin};
+  }
+  const XiaParameters p{scene.system, scene.run.alpha, scene.run.model == Model::xia_isotropic,
+                        scene.run.stick_resultant};
+  const XiaForces f = xia_forces(p, F, q, v);
+  return {f.friction, f.theta ? *f.theta : nan, f.F_in};
+}
+
+Locus friction_locus(const Run& r) {
+  Locus L;
+  L.min_friction = std::numeric_limits<double>::infinity();
+  L.stuck_max = nan;
+  const double mu_k = r.scene.system.mu_k;
+  for (const Sample& s : r.sol.samples) {
+    if (s.t < r.an.window.begin || s.t > r.an.window.end) continue;
+    const double f = norm(s.friction), speed = norm(velocity(s.state));
+    L.max_friction = std::max(L.max_friction, f);
+    L.min_friction = std::min(L.min_friction, f);
+    const bool stuck = r.sol.exact_stick ? speed == 0.0 : speed <= r.an.stick_speed;
+    if (stuck) {
+      ++L.stuck_samples;
+      L.stuck_max = std::isnan(L.stuck_max) ? f : std::max(L.stuck_max, f);
+    } else {
+      ++L.sliding_samples;
+      L.slide_max_dev = std::max(L.slide_max_dev, std::abs(f - mu_k));
+    }
+  }
+  if (!std::isfinite(L.min_friction)) L.min_friction = nan;
+  return L;
+}
+
+json run_summary(const Run& r) {
+  const Analysis& a = r.an;
+  const Locus L = friction_locus(r);
+  json stick = json::array();
+  for (const StickInterval& s : a.stick_intervals)
+    stick.push_back({{"begin", s.begin}, {"end", s.end}, {"x", s.position.x}, {"y", s.position.y}});
+  return {{"status", std::string(to_string(r.sol.status))},
+          {"message", r.sol.message},
+          {"period", a.period ? json(*a.period) : json(nullptr)},
+          {"periods", a.periods},
+          {"steady", a.steady},
+          {"steady_residual", num(a.steady_residual)},
+          {"orbit", a.shape.orbit},
+          {"orbit_shape",
+           {{"extent", a.shape.extent},
+            {"line_residual", num(a.shape.line_residual)},
+            {"ellipse_residual", num(a.shape.ellipse_residual)},
+            {"axis_ratio", num(a.shape.axis_ratio)}}},
+          {"max_abs_x", a.max_abs_x},
+          {"max_abs_y", a.max_abs_y},
+          {"stops_per_period", a.stops_per_period},
+          {"stops_x_per_period", a.stops_x_per_period},
+          {"stops_y_per_period", a.stops_y_per_period},
+          {"stops_per_x_cycle", num(a.stops_per_x_cycle)},
+          {"stops_per_y_cycle", num(a.stops_per_y_cycle)},
+          {"events_per_period", a.events_per_period},
+          {"stick_fraction", a.stick_fraction},
+          {"stick_speed_threshold", a.stick_speed},
+          {"stick_intervals", stick},
+          {"friction_locus",
+           {{"max", L.max_friction},
+            {"min", num(L.min_friction)},
+            {"sliding_max_deviation_from_mu_k", L.slide_max_dev},
+            {"stuck_max", num(L.stuck_max)},
+            {"sliding_samples", L.sliding_samples},
+            {"stuck_samples", L.stuck_samples},
+            {"limit_mu_s", r.scene.system.mu_s}}},
+          {"stats",
+           {{"steps", r.sol.stats.steps},
+            {"rejected", r.sol.stats.rejected},
+            {"rhs_calls", r.sol.stats.rhs_calls},
+            {"events", r.sol.stats.events}}},
+          {"seconds", r.seconds}};
+}
+
+json scene_entry(const Run& r, const std::string& file) {
+  json j = {{"name", r.label},
+            {"file", file},
+            {"model", std::string(to_string(r.scene.run.model))},
+            {"solver", r.sol.solver},
+            {"stick_resultant", std::string(to_string(r.scene.run.stick_resultant))},
+            {"summary", run_summary(r)}};
+  if (r.scene.run.model != Model::exact) j["alpha"] = r.scene.run.alpha;
+  return j;
+}
+
+// ---- figures ---------------------------------------------------------------------------------
+
+int DataFile::block(const std::string& name, const std::string& columns) {
+  if (blocks_ > 0) text_ += "\n\n";
+  text_ += "# " + name + "\n# " + columns + "\n";
+  return blocks_++;
+}
+
+void DataFile::row(const std::vector<double>& values) {
+  char buf[40];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (std::isnan(values[i]))
+      std::snprintf(buf, sizeof buf, "%sNaN", i ? " " : "");
+    else
+      std::snprintf(buf, sizeof buf, "%s%.12g", i ? " " : "", values[i]);
+    text_ += buf;
+  }
+  text_ += '\n';
+}
+
+void DataFile::write() const {
+  std::ofstream f(file_);
+  f << text_;
+  if (!f) throw std::runtime_error("cannot write " + file_.string());
+}
+
+bool render(Results& res, const std::string& stem, const std::string& body, int width, int height,
+            const std::string& caption) {
+  const fs::path gp = res.out() / (stem + ".gp");
+  {
+    std::ofstream f(gp);
+    f << "# " << caption << "\n# Re-render: cd to this folder and run `gnuplot " << stem
+      << ".gp` (the data are in the .dat files beside it).\n"
+      << "set encoding utf8\n";
+    f << "set terminal pngcairo size " << width << "," << height
+      << " enhanced font 'Sans,9'\nset output '" << stem << ".png'\n"
+      << body << "\nunset multiplot\nset output\n";
+    f << "reset\nset terminal svg size " << width << "," << height
+      << " enhanced font 'Sans,9' background '#ffffff'\nset output '" << stem << ".svg'\n"
+      << body << "\nunset multiplot\nset output\n";
+  }
+  const std::string cmd =
+      "cd '" + res.out().string() + "' && gnuplot '" + stem + ".gp' 2> '" + stem + ".gnuplot.log'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    res.note("gnuplot failed on " + gp.string() + " (see " + stem + ".gnuplot.log)");
+    return false;
+  }
+  std::error_code ec;
+  if (fs::file_size(res.out() / (stem + ".gnuplot.log"), ec) == 0)
+    fs::remove(res.out() / (stem + ".gnuplot.log"), ec);
+  res.figure(stem + ".png", stem + ".svg", caption);
+  return true;
+}
+
+int trajectory_block(DataFile& d, const Run& r, const std::string& name, int n) {
+  const int idx =
+      d.block(name + " (" + r.sol.solver + ", last period)",
+              "t x y vx vy F_mu_x F_mu_y |F_mu| theta F_in_x F_in_y forcing_x forcing_y speed");
+  const Interval w = r.an.window;
+  for (int j = 0; j <= n; ++j) {
+    const double t = w.begin + w.length() * j / n;
+    const State s = interpolate(r.sol, t);
+    const FrictionAt f = friction_at(r.scene, t, s);
+    const Vec2 F = r.scene.forcing.value(t);
+    d.row({t, s[ix], s[iy], s[ivx], s[ivy], f.friction.x, f.friction.y, norm(f.friction), f.theta,
+           f.F_in.x, f.F_in.y, F.x, F.y, norm(velocity(s))});
+  }
+  return idx;
+}
+
+// ---- convergence -----------------------------------------------------------------------------
+
+double fit_order(const std::vector<double>& h, const std::vector<double>& err) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < h.size() && i < err.size(); ++i) {
+    if (!(err[i] > 0) || !std::isfinite(err[i]) || !(h[i] > 0)) continue;
+    const double x = std::log(h[i]), y = std::log(err[i]);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    ++n;
+  }
+  if (n < 2) return nan;
+  const double den = n * sxx - sx * sx;
+  return den != 0 ? (n * sxy - sx * sy) / den : nan;
+}
+
+json alpha_sweep(Results& res, const Scene& base, const Run& exact, Model model,
+                 const std::vector<double>& alphas, Method method) {
+  json rows = json::array();
+  for (double alpha : alphas) {
+    Scene s = with_model(base, model, alpha);
+    s.run.method = method;
+    const Run r = run("alpha " + fmt(alpha), s);
+    const Analysis& a = r.an;
+    rows.push_back({{"alpha", alpha},
+                    {"model", std::string(to_string(model))},
+                    {"method", std::string(to_string(method))},
+                    {"solver", r.sol.solver},
+                    {"status", std::string(to_string(r.sol.status))},
+                    {"seconds", r.seconds},
+                    {"steps", r.sol.stats.steps},
+                    {"rhs_calls", r.sol.stats.rhs_calls},
+                    {"max_abs_x", a.max_abs_x},
+                    {"max_abs_y", a.max_abs_y},
+                    {"err_max_abs_x", num(std::abs(a.max_abs_x - exact.an.max_abs_x))},
+                    {"err_max_abs_y", num(std::abs(a.max_abs_y - exact.an.max_abs_y))},
+                    {"stick_fraction", a.stick_fraction},
+                    {"err_stick_fraction", std::abs(a.stick_fraction - exact.an.stick_fraction)},
+                    {"stops_per_period", a.stops_per_period},
+                    {"err_stops", std::abs(a.stops_per_period - exact.an.stops_per_period)},
+                    {"orbit", a.shape.orbit}});
+    res.note("alpha sweep " + std::string(to_string(model)) + "/" + std::string(to_string(method)) +
+             " alpha " + fmt(alpha) + ": max|x| " + fmt(a.max_abs_x) + " (exact " +
+             fmt(exact.an.max_abs_x) + "), stick " + fmt(a.stick_fraction) + " (exact " +
+             fmt(exact.an.stick_fraction) + "), stops " + fmt(a.stops_per_period) + " (exact " +
+             fmt(exact.an.stops_per_period) + "), " + fmt(r.seconds, 3) + " s");
+  }
+  return rows;
+}
+
+json step_sweep(const Scene& base, const Run& ref, Method method, const std::string& param,
+                const std::vector<double>& values) {
+  json rows = json::array();
+  for (double v : values) {
+    Scene s = base;
+    s.run.method = method;
+    if (param == "dt")
+      s.run.dt = v;
+    else
+      s.run.rtol = v, s.run.atol = v / 100;
+    const Run r = run(param + " " + fmt(v), s);
+    double err = nan;
+    if (r.sol.ok() && ref.sol.ok()) {
+      const State a = interpolate(r.sol, r.sol.t_end), b = interpolate(ref.sol, r.sol.t_end);
+      double e2 = 0;
+      for (int k = 0; k < 4; ++k) e2 += (a[k] - b[k]) * (a[k] - b[k]);
+      err = std::sqrt(e2);
+    }
+    rows.push_back({{param, v},
+                    {"method", std::string(to_string(method))},
+                    {"solver", r.sol.solver},
+                    {"status", std::string(to_string(r.sol.status))},
+                    {"seconds", r.seconds},
+                    {"steps", r.sol.stats.steps},
+                    {"rhs_calls", r.sol.stats.rhs_calls},
+                    {"err_final_state", num(err)},
+                    {"err_max_abs_x", num(std::abs(r.an.max_abs_x - ref.an.max_abs_x))},
+                    {"err_max_abs_y", num(std::abs(r.an.max_abs_y - ref.an.max_abs_y))}});
+  }
+  return rows;
+}
+
+namespace {
+std::vector<double> column(const json& rows, const std::string& key) {
+  std::vector<double> v;
+  for (const auto& r : rows)
+    v.push_back(r.contains(key) && r[key].is_number() ? r[key].get<double>() : nan);
+  return v;
+}
+} // namespace
+
+json convergence_figures(Results& res, const std::string& stem, const json& c) {
+  DataFile d(res.out() / (stem + ".dat"));
+  auto put = [&](const std::string& name, const json& rows, const std::string& x,
+                 const std::vector<std::string>& ys) {
+    std::string cols = x;
+    for (const auto& y : ys) cols += " " + y;
+    const int i = d.block(name, cols + " seconds");
+    for (const auto& r : rows) {
+      std::vector<double> row{r[x].get<double>()};
+      for (const auto& y : ys) {
+        const double v = r.contains(y) && r[y].is_number() ? r[y].get<double>() : nan;
+        row.push_back(v > 0 ? v : nan); // a zero error has no place on a log axis
+      }
+      row.push_back(r["seconds"].get<double>());
+      d.row(row);
+    }
+    return i;
+  };
+  const std::vector<std::string> aerr{"err_max_abs_x", "err_max_abs_y", "err_stick_fraction",
+                                      "err_stops"};
+  const int ia = put("alpha sweep (xia)", c.value("alpha", json::array()), "alpha", aerr);
+  const int iai =
+      put("alpha sweep (xia-isotropic)", c.value("alpha_isotropic", json::array()), "alpha", aerr);
+  const int ir = put("rk4 on xia vs dt", c.value("dt_rk4", json::array()), "dt",
+                     {"err_final_state", "err_max_abs_x"});
+  const int im = put("moreau on exact vs dt", c.value("dt_moreau", json::array()), "dt",
+                     {"err_final_state", "err_max_abs_x"});
+  const int id = put("dopri5 on xia vs rtol", c.value("rtol_dopri5", json::array()), "rtol",
+                     {"err_final_state", "err_max_abs_x"});
+  const int ie = put("event on exact vs rtol", c.value("rtol_event", json::array()), "rtol",
+                     {"err_final_state", "err_max_abs_x"});
+  d.write();
+  const std::string f = "'" + d.name() + "'";
+  auto o = [&](const char* key) {
+    const auto& ord = c.value("orders", json::object());
+    return ord.contains(key) && ord[key].is_number() ? fmt(ord[key].get<double>(), 3) : "nan";
+  };
+  std::ostringstream gp;
+  gp << "set multiplot layout 2,2 title 'Convergence study, " << stem << "'\n"
+     << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\n"
+     << "set key bottom left font ',8'\n"
+     << "set title 'Xia vs exact as {/Symbol a} grows'\nset xlabel '{/Symbol a}'\n"
+     << "set ylabel 'error'\n"
+     << "plot " << f << " index " << ia << " u 1:2 w lp pt 7 t 'max|x|', '' index " << ia
+     << " u 1:3 w lp pt 5 t 'max|y|', '' index " << ia
+     << " u 1:4 w lp pt 9 t 'stick fraction', '' index " << ia
+     << " u 1:5 w lp pt 11 t 'stops/period', '' index " << iai
+     << " u 1:2 w lp dt 2 pt 6 t 'max|x| (isotropic)'\n"
+     << "set title 'fixed step: final-state error vs dt'\nset xlabel 'dt'\n"
+     << "plot " << f << " index " << ir << " u 1:2 w lp pt 7 t 'rk4 on xia (p=" << o("rk4_dt")
+     << ")', '' index " << im << " u 1:2 w lp pt 5 t 'moreau on exact (p=" << o("moreau_dt")
+     << ")'\n"
+     << "set title 'adaptive: final-state error vs rtol'\nset xlabel 'rtol'\n"
+     << "plot " << f << " index " << id
+     << " u 1:2 w lp pt 7 t 'dopri5 on xia (p=" << o("dopri5_rtol") << ")', '' index " << ie
+     << " u 1:2 w lp pt 5 t 'event on exact (p=" << o("event_rtol") << ")'\n"
+     << "set title 'work-precision: error vs wall time'\nset xlabel 'seconds'\n"
+     << "set format x '%g'\n"
+     << "plot " << f << " index " << ir << " u 5:2 w lp pt 7 t 'rk4', '' index " << im
+     << " u 5:2 w lp pt 5 t 'moreau', '' index " << id << " u 5:2 w lp pt 9 t 'dopri5', '' index "
+     << ie << " u 5:2 w lp pt 11 t 'event'\n";
+  render(res, stem, gp.str(), 1100, 850,
+         "Convergence: Xia's model against the exact one as alpha grows; fixed-step and adaptive "
+         "methods against dt and rtol, with the fitted orders; work-precision.");
+  return json::array({{{"png", stem + ".png"}, {"svg", stem + ".svg"}, {"dat", d.name()}}});
+}
+
+void convergence_study(Results& res, const std::string& fig, const Scene& scene, const Run& exact,
+                       double alpha, double periods) {
+  const bool full = res.options().full;
+  json& c = res.convergence();
+  std::vector<double> alphas = full ? std::vector<double>{10, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7}
+                                    : std::vector<double>{10, 1e2, 1e3, 1e4};
+  // dopri5 needs ~alpha mu steps per unit time once the sech layer is resolved (stiff): above
+  // 1e4 the study switches to rosenbrock4 (measured in the full study: see the seconds column).
+  json rows = json::array();
+  for (double a : alphas) {
+    const Method m = a > 1e4 ? Method::rosenbrock4 : Method::dopri5;
+    for (auto& r : alpha_sweep(res, scene, exact, Model::xia, {a}, m)) rows.push_back(r);
+  }
+  c["alpha"] = rows;
+  json rows_iso = json::array();
+  for (double a : alphas) {
+    const Method m = a > 1e4 ? Method::rosenbrock4 : Method::dopri5;
+    for (auto& r : alpha_sweep(res, scene, exact, Model::xia_isotropic, {a}, m))
+      rows_iso.push_back(r);
+  }
+  c["alpha_isotropic"] = rows_iso;
+  c["alpha_reference"] = {{"solver", exact.sol.solver},
+                          {"max_abs_x", exact.an.max_abs_x},
+                          {"max_abs_y", exact.an.max_abs_y},
+                          {"stick_fraction", exact.an.stick_fraction},
+                          {"stops_per_period", exact.an.stops_per_period}};
+
+  // The error of the steady amplitude must decrease as alpha grows (first against last point).
+  auto ex = column(rows, "err_max_abs_x"), ey = column(rows, "err_max_abs_y");
+  auto es = column(rows, "err_stick_fraction");
+  const double ax = fit_order(alphas, ex), ay = fit_order(alphas, ey), as = fit_order(alphas, es);
+  c["orders"]["alpha_max_abs_x"] = num(ax);
+  c["orders"]["alpha_max_abs_y"] = num(ay);
+  c["orders"]["alpha_stick_fraction"] = num(as);
+  const double e_first = std::max(ex.front(), ey.front()), e_last = std::max(ex.back(), ey.back());
+  res.check_at_most(fig + "_xia_amplitude_error_decreases_with_alpha", e_last, e_first,
+                    Kind::quantitative,
+                    "max(|max|x| - exact|, |max|y| - exact|) at alpha = " + fmt(alphas.back()) +
+                        " against alpha = " + fmt(alphas.front()) + "; fitted slope x " +
+                        fmt(ax, 3) + ", y " + fmt(ay, 3));
+  res.check_at_most(fig + "_xia_stick_fraction_error_decreases_with_alpha", es.back(), es.front(),
+                    Kind::quantitative,
+                    "stick fraction error at the largest alpha against the smallest; slope " +
+                        fmt(as, 3));
+
+  // Step sweeps over a short run from the scene's start (error of the state at t_end).
+  Scene xs = with_model(scene, Model::xia, alpha);
+  xs.run.periods = periods;
+  Scene ref_x = xs;
+  ref_x.run.method = Method::dopri5;
+  ref_x.run.rtol = 1e-12;
+  ref_x.run.atol = 1e-14;
+  const Run rx = run("xia reference", ref_x);
+  const std::vector<double> dts = full ? std::vector<double>{4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4}
+                                       : std::vector<double>{2e-3, 1e-3, 5e-4};
+  c["dt_rk4"] = step_sweep(xs, rx, Method::rk4, "dt", dts);
+  const std::vector<double> rtols = full ? std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}
+                                         : std::vector<double>{1e-5, 1e-6, 1e-7};
+  c["rtol_dopri5"] = step_sweep(xs, rx, Method::dopri5, "rtol", rtols);
+
+  Scene es_ = with_model(scene, Model::exact);
+  es_.run.periods = periods;
+  const Run re = run("exact reference", es_);
+  const std::vector<double> mdts = full ? std::vector<double>{1e-2, 5e-3, 2.5e-3, 1.25e-3, 6.25e-4}
+                                        : std::vector<double>{1e-2, 5e-3, 2.5e-3};
+  c["dt_moreau"] = step_sweep(es_, re, Method::moreau, "dt", mdts);
+  const std::vector<double> ertols =
+      full ? std::vector<double>{1e-4, 1e-6, 1e-8, 1e-10} : std::vector<double>{1e-5, 1e-7, 1e-9};
+  if (re.sol.solver.find("analytic") == std::string::npos)
+    c["rtol_event"] = step_sweep(es_, re, Method::event, "rtol", ertols);
+  else
+    c["rtol_event"] = json::array(); // the 1-D analytic solver has no tolerance
+  c["reference_solvers"] = {{"xia", rx.sol.solver + " rtol 1e-12"}, {"exact", re.sol.solver}};
+  c["sweep_periods"] = periods;
+  c["sweep_alpha"] = alpha;
+
+  auto order = [&](const char* key, const char* param) {
+    const double p = fit_order(column(c[key], param), column(c[key], "err_final_state"));
+    return p;
+  };
+  c["orders"]["rk4_dt"] = num(order("dt_rk4", "dt"));
+  c["orders"]["dopri5_rtol"] = num(order("rtol_dopri5", "rtol"));
+  c["orders"]["moreau_dt"] = num(order("dt_moreau", "dt"));
+  c["orders"]["event_rtol"] = num(order("rtol_event", "rtol"));
+  res.note("orders: rk4 " + c["orders"]["rk4_dt"].dump() + ", dopri5(rtol) " +
+           c["orders"]["dopri5_rtol"].dump() + ", moreau " + c["orders"]["moreau_dt"].dump() +
+           ", event(rtol) " + c["orders"]["event_rtol"].dump());
+  c["figures"] = convergence_figures(res, fig + "_convergence", c);
+}
+
+} // namespace coulomb2d::repro

@@ -1,0 +1,182 @@
+#pragma once
+// The shared machinery of the figure reproductions (issue 5): options, the check recorder that
+// prints `name value tolerance verdict` lines and writes results.json, scene loading, runs with
+// their analysis, the friction locus, gnuplot figures and the convergence helpers.
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coulomb2d/analysis.hpp"
+#include "coulomb2d/scene.hpp"
+#include "coulomb2d/solution.hpp"
+
+namespace coulomb2d::repro {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+struct ReproOptions {
+  fs::path out;        ///< output folder (created)
+  bool full = false;   ///< the full convergence study (slow)
+  fs::path scenes_dir; ///< reproductions/scenes (default: the source folder)
+};
+
+/// The source folder of the scenes, compiled in.
+fs::path default_scenes_dir();
+
+enum class Kind { claim, quantitative };
+
+/// Records checks, claims, assumptions, scenes, figures; prints each check as
+/// `name value tolerance verdict` and finishes with results.json and `N passed, M failed`.
+class Results {
+public:
+  Results(std::string figure, std::string title, std::string caption, std::string summary,
+          const ReproOptions& options);
+
+  /// |value - expected| <= tolerance: pass, else fail.
+  bool check(const std::string& name, double value, double expected, double tolerance, Kind kind,
+             const std::string& note);
+  /// value <= bound: pass (printed with tolerance "<= bound").
+  bool check_at_most(const std::string& name, double value, double bound, Kind kind,
+                     const std::string& note);
+  /// value >= bound: pass.
+  bool check_at_least(const std::string& name, double value, double bound, Kind kind,
+                      const std::string& note);
+  /// A boolean expectation (value 1/0, expected 1).
+  bool check_true(const std::string& name, bool value, Kind kind, const std::string& note);
+  /// A claim the exact model does not support, pinned: `documented-discrepancy` while
+  /// |value - pinned| <= tolerance (the outcome we measured), fail as soon as it changes.
+  bool discrepancy(const std::string& name, double value, double pinned, double tolerance,
+                   const std::string& note);
+
+  void claim(const std::string& claim, const std::string& paper, const std::string& ours,
+             const std::string& verdict, const std::string& explanation);
+  void assumption(const std::string& name, const json& value, const std::string& why,
+                  const std::string& sensitivity);
+  void scene(const json& entry) { scenes_.push_back(entry); }
+  void figure(const std::string& png, const std::string& svg, const std::string& caption);
+  json& convergence() { return convergence_; }
+  json& readings() { return readings_; }
+  json& extra() { return extra_; }
+  const ReproOptions& options() const { return options_; }
+  const fs::path& out() const { return options_.out; }
+  void note(const std::string& line); ///< an informational line on stdout
+
+  /// Writes results.json, prints `N passed, M failed`; returns the exit code (0 when none failed).
+  int finish();
+
+private:
+  bool record(const std::string& name, double value, double expected, const std::string& tol,
+              double tol_value, const std::string& verdict, Kind kind, const std::string& note);
+  std::string figure_, title_, caption_, summary_;
+  ReproOptions options_;
+  json checks_ = json::array(), claims_ = json::array(), assumptions_ = json::array(),
+       scenes_ = json::array(), figures_ = json::array(), convergence_ = json::object(),
+       readings_ = json::object(), extra_ = json::object();
+  int passed_ = 0, failed_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// ---- scenes and runs -------------------------------------------------------------------------
+
+/// Reads reproductions/scenes/<file> (throws coulomb2d::SceneError on bad input).
+Scene load_scene(const ReproOptions&, const std::string& file);
+
+/// A scene run with its analysis and the wall time it took.
+struct Run {
+  std::string label;
+  Scene scene;
+  Solution sol;
+  Analysis an;
+  double seconds = 0.0;
+};
+
+/// The scene with another model (and alpha for the Xia models; method reset to automatic).
+Scene with_model(Scene scene, Model model, std::optional<double> alpha = std::nullopt);
+/// Solves, keeping only the last `keep_periods` statistics periods, and analyses.
+Run run(const std::string& label, const Scene& scene, double keep_periods = 2.0);
+
+/// The friction locus over the analysis window: acting friction against the limiting circle.
+struct Locus {
+  double max_friction = 0.0;  ///< max |F_mu|
+  double min_friction = 0.0;  ///< min |F_mu|
+  double slide_max_dev = 0.0; ///< max ||F_mu| - mu_k| over sliding samples (speed > threshold)
+  double stuck_max = 0.0;     ///< max |F_mu| over stuck samples (NaN when none)
+  int sliding_samples = 0;
+  int stuck_samples = 0;
+};
+/// Sliding: speed above the analysis' stick threshold (exact: > 0). Stuck: below (exact: == 0).
+Locus friction_locus(const Run&);
+
+/// The summary of a run for results.json (orbit, extremes, stops in all readings, locus, stats).
+json run_summary(const Run&);
+/// The scenes entry {"name","file","model","solver","alpha"?, "status", "summary"}.
+json scene_entry(const Run&, const std::string& file);
+
+// ---- figures ---------------------------------------------------------------------------------
+
+/// A .dat file of numbered data blocks (gnuplot `index N`), each headed by `# name` and columns.
+class DataFile {
+public:
+  explicit DataFile(fs::path file) : file_(std::move(file)) {}
+  /// Starts a block and returns its index.
+  int block(const std::string& name, const std::string& columns);
+  void row(const std::vector<double>& values);
+  void write() const; ///< writes the file (NaN as "NaN")
+  const fs::path& path() const { return file_; }
+  std::string name() const { return file_.filename().string(); }
+
+private:
+  fs::path file_;
+  std::string text_;
+  int blocks_ = 0;
+};
+
+/// Writes <out>/<stem>.gp that renders the gnuplot `body` to <stem>.png (pngcairo) and
+/// <stem>.svg, runs `gnuplot <stem>.gp` in <out>, and records the figure in the results.
+/// Returns false (and notes it) when gnuplot fails.
+bool render(Results&, const std::string& stem, const std::string& body, int width, int height,
+            const std::string& caption);
+
+/// Writes the last-period trajectory of a run (even time grid of n points, dense output) into a
+/// block: t x y vx vy Fx Fy |F| theta Fin_x Fin_y forcing_x forcing_y speed.
+/// Friction comes from the model at the interpolated state.
+int trajectory_block(DataFile&, const Run&, const std::string& name, int n = 1500);
+
+/// The friction of the run's model at time t and state s (exact: mu_k v/|v| sliding, the input
+/// force clamped to mu_s at rest; Xia: xia_forces), and the friction direction angle (Eq. 14).
+struct FrictionAt {
+  Vec2 friction;
+  double theta;
+  Vec2 F_in;
+};
+FrictionAt friction_at(const Scene&, double t, const State& s);
+
+// ---- convergence -----------------------------------------------------------------------------
+
+/// Least-squares slope of log(err) against log(h) over the finite, positive errors (NaN if < 2).
+double fit_order(const std::vector<double>& h, const std::vector<double>& err);
+
+/// The alpha sweep: Xia's model against the exact run for each alpha.
+json alpha_sweep(Results&, const Scene& base, const Run& exact, Model model,
+                 const std::vector<double>& alphas, Method method);
+/// Fixed-step or adaptive sweep: error of the final state and of max|x|, max|y| against `ref`
+/// (the same model solved tightly). `param` is "dt" or "rtol".
+json step_sweep(const Scene& base, const Run& ref, Method method, const std::string& param,
+                const std::vector<double>& values);
+/// Plots the alpha sweep and the step sweeps log-log into <stem>.png/svg; returns the figure list.
+json convergence_figures(Results&, const std::string& stem, const json& convergence);
+/// Runs the standard study for a figure: alpha sweep (xia against exact), rk4 vs dt and
+/// dopri5 vs rtol on Xia at `alpha`, moreau vs dt and event vs rtol on the exact model.
+/// Fills results.convergence() and adds checks (error decreases as alpha grows).
+void convergence_study(Results&, const std::string& fig, const Scene& scene, const Run& exact,
+                       double alpha, double periods);
+
+// ---- numbers -------------------------------------------------------------------------------
+std::string fmt(double v, int precision = 6);
+double rel_err(double a, double b);
+
+} // namespace coulomb2d::repro
