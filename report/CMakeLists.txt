@@ -18,12 +18,17 @@ add_test(NAME report_browser
                  --build ${CMAKE_BINARY_DIR})
 set_tests_properties(report_browser PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)
 
-# Run after the reproductions (and the benchmark smoke run) that exist in this configuration.
+# Run after the reproductions that exist in this configuration. if(TEST) sees only this
+# directory's tests, so ask the reproductions' directory for its list. Issue 5 names the tests
+# reproduction_<figure>; a plain <figure> is accepted too. The *_full studies are not waited for.
 set(_report_inputs)
-# (issue 5 names the tests reproduction_<figure>; a plain <figure> is accepted too).
+set(_other_tests)
+if(EXISTS ${PROJECT_SOURCE_DIR}/reproductions/CMakeLists.txt)
+  get_property(_other_tests DIRECTORY ${PROJECT_SOURCE_DIR}/reproductions PROPERTY TESTS)
+endif()
 foreach(fig fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries)
   foreach(t ${fig} reproduction_${fig})
-    if(TEST ${t})
+    if(t IN_LIST _other_tests)
       list(APPEND _report_inputs ${t})
     endif()
   endforeach()
