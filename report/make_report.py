@@ -404,6 +404,15 @@ class Report:
             if svg:
                 links_h.append(f'<a href="{esc(svg)}">SVG</a>')
                 links_m.append(f"[SVG]({svg})")
+            for k, v in e.items():  # the data and the gnuplot script beside a figure
+                if k in ("png", "svg", "caption", "title") or not isinstance(v, str):
+                    continue
+                src_file = Path(v) if Path(v).is_absolute() else folder / v
+                if src_file.is_file() and src_file.stat().st_size <= 20_000_000:
+                    parts = [q for q in Path(v).parts if q not in ("..", ".", "/")] if not Path(v).is_absolute() else [Path(v).name]
+                    rel = self.copy_file(src_file, "/".join([prefix] + parts))
+                    links_h.append(f'<a href="{esc(rel)}">{esc(k)}</a>')
+                    links_m.append(f"[{md_esc(k)}]({rel})")
             alt = caption or Path(shown).name
             self.doc.raw(
                 f'<figure><img src="{esc(shown)}" alt="{esc(alt)}" loading="lazy">'
@@ -652,12 +661,26 @@ class Report:
             d.heading(3, "Convergence", anchor=f"{fn}-convergence", toc=False)
             if conv.get("figures"):
                 self.figure_block(conv["figures"], folder, fn, f"{fn} convergence")
-            labels = {"alpha": "Xia against exact, over alpha", "dt": "fixed-step methods, over dt",
-                      "rtol": "adaptive methods, over rtol", "orders": "observed orders"}
+            labels = {"alpha": "Xia against exact, over alpha",
+                      "alpha_isotropic": "Xia's isotropic variant against exact, over alpha",
+                      "alpha_reference": "the exact reference of the alpha sweeps",
+                      "dt": "fixed-step methods, over dt", "rtol": "adaptive methods, over rtol",
+                      "dt_rk4": "rk4 on Xia's model, over dt",
+                      "rtol_dopri5": "dopri5 on Xia's model, over rtol",
+                      "dt_moreau": "Moreau-Jean on the exact model, over dt",
+                      "rtol_event": "the event solver of the exact model, over rtol",
+                      "reference_solvers": "reference solutions of the step sweeps",
+                      "orders": "observed orders (fitted log-log slopes)"}
+            simple = [k for k, v in conv.items() if k != "figures" and not isinstance(v, (dict, list))]
+            if simple:
+                d.heading(4, "study settings", anchor=f"{fn}-convergence-settings", toc=False)
+                d.table(["key", "value"], [[Cell(text=k), Cell(conv[k], src("convergence", k), key=k)]
+                                           for k in simple],
+                        attrs={"data-table": "generic", "data-source": fn})
             for k, v in conv.items():
-                if k == "figures":
+                if k == "figures" or k in simple:
                     continue
-                self.generic(v, fn, pointer("convergence", k), labels.get(k, k))
+                self.generic(v, fn, pointer("convergence", k), labels.get(k, k.replace("_", " ")))
         # everything else
         extra = [k for k in f if k not in KNOWN_KEYS and not k.startswith("_")]
         simple = [k for k in extra if not isinstance(f[k], (dict, list))]

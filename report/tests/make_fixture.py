@@ -73,6 +73,7 @@ def main(root: Path):
     plot_svg(d / "fig6.svg", 0, "fig6 orbit")
     plot_png(d / "convergence" / "alpha.png", 1)
     plot_svg(d / "convergence" / "alpha.svg", 1, "error against alpha")
+    (d / "convergence" / "alpha.dat").write_text("# alpha amplitude_error\n10 0.0123\n100 0.0012\n1000 0.00011\n")
     (d / "fig6.toml").write_text(
         "# Fig. 6 of the paper (fixture copy)\n[system]\nxi = 1.0\nmu_s = 0.4\nmu_k = 0.4\n\n"
         "[forcing.x]\nbeta = 0.5\nOmega = 0.2\n\n[forcing.y]\nbeta = 0.5\nOmega = 0.2\nphi = 0.7853981633974483\n\n"
@@ -124,7 +125,9 @@ def main(root: Path):
             "dt": [{"method": "rk4", "dt": 0.01, "error": 2.5e-07}, {"method": "moreau", "dt": 0.01, "error": None}],
             "rtol": [],
             "orders": {"rk4": 3.9871, "moreau": 1.02, "alpha": -0.99},
-            "figures": [{"png": "convergence/alpha.png", "svg": "convergence/alpha.svg",
+            "sweep_periods": 4,
+            "reference_solvers": {"xia": "dopri5 rtol 1e-12", "exact": "exact/event"},
+            "figures": [{"png": "convergence/alpha.png", "svg": "convergence/alpha.svg", "dat": "convergence/alpha.dat",
                          "caption": "error of Xia against exact over alpha"}],
         },
         "readings": {"max_abs_x": 0.6012345678901234, "stops_per_x_cycle": 2.0, "orbit": "curve",
