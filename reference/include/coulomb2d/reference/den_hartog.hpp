@@ -16,7 +16,9 @@
 
 namespace coulomb2d::reference {
 
-/// The existence conditions, in the order they are tested.
+/// The existence conditions, in the order they are tested. With mu_s = mu_k a failure of (3) makes
+/// x''(0+) = beta cos(phi) + X0 - mu_k < 0, so x' turns negative at once and (2) is reported; (3)
+/// is reported alone only when mu_k <= beta cos(phi) + X0 < mu_s (see DenHartog::turning_ok).
 enum class DenHartogFailure {
   none,
   root,          ///< (1) the square root is imaginary, X0 <= 0, or no steady state (D = 0)
