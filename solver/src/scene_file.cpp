@@ -189,8 +189,16 @@ struct Context {
   void note(const std::string& key, const toml::source_region& r) { where.emplace(key, r.begin); }
 };
 
+// One key segment as TOML writes it: bare when it can be, else quoted ("" for the empty key).
+std::string segment(std::string_view key) {
+  const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+  return bare ? std::string(key) : "\"" + std::string(key) + "\"";
+}
+
 std::string dotted(const std::string& path, std::string_view key) {
-  return path.empty() ? std::string(key) : path + "." + std::string(key);
+  return path.empty() ? segment(key) : path + "." + segment(key);
 }
 
 // The section a key belongs to when it is not allowed where it stands ("alpha" in [system]).

@@ -465,5 +465,12 @@ TEST(ParseScene, LongAndStrangeKeysAreShownCut) {
     EXPECT_EQ(e.key().rfind("HHHH", 0), 0u);
     EXPECT_NE(std::string(e.what()).find(e.key()), std::string::npos);
   }
-  EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"a\\u0007b\" = 1\n"), "system.a\\x07b");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"a\\u0007b\" = 1\n"), "system.\"a\\x07b\"");
+}
+
+// Found by fuzzing: the empty key '' is shown quoted, as are keys that cannot be bare.
+TEST(ParseScene, KeysThatCannotBeBareAreQuoted) {
+  EXPECT_EQ(error_key("'' = 0.5\n"), "\"\"");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"mu k\" = 1\n"), "system.\"mu k\"");
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"mu.k\" = 1\n"), "system.\"mu.k\"");
 }
