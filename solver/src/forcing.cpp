@@ -3,39 +3,189 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <numbers>
 #include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace coulomb2d {
 
+Series::Series(std::vector<double> t, std::vector<double> F, Interpolation interpolation)
+    : t_(std::move(t)), F_(std::move(F)), interpolation_(interpolation) {
+  if (t_.size() != F_.size() || t_.size() < 2)
+    throw std::invalid_argument("a series needs at least two (t, F) rows");
+  for (std::size_t i = 0; i < t_.size(); ++i) {
+    if (!std::isfinite(t_[i]) || !std::isfinite(F_[i]))
+      throw std::invalid_argument("non-finite value in row " + std::to_string(i + 1));
+    if (i > 0 &&
+        (t_[i] < t_[i - 1] || (interpolation_ == Interpolation::cubic && t_[i] == t_[i - 1])))
+      throw std::invalid_argument("times must " +
+                                  std::string(interpolation_ == Interpolation::cubic
+                                                  ? "increase strictly (cubic)"
+                                                  : "not decrease") +
+                                  ": row " + std::to_string(i + 1));
+    if (i > 1 && t_[i] == t_[i - 1] && t_[i - 1] == t_[i - 2])
+      throw std::invalid_argument("a time appears three times: row " + std::to_string(i + 1));
+  }
+  if (t_.front() == t_.back()) throw std::invalid_argument("the series spans no time");
+  if (interpolation_ == Interpolation::cubic) {
+    // Natural cubic spline: M_0 = M_n = 0, and for the inner knots
+    // h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (d_i - d_{i-1}), d_i = dF_i / h_i
+    // (Thomas algorithm on the tridiagonal system).
+    const std::size_t n = t_.size();
+    M_.assign(n, 0.0);
+    if (n > 2) {
+      std::vector<double> c(n, 0.0), r(n, 0.0);
+      for (std::size_t i = 1; i + 1 < n; ++i) {
+        const double h0 = t_[i] - t_[i - 1], h1 = t_[i + 1] - t_[i];
+        const double rhs = 6.0 * ((F_[i + 1] - F_[i]) / h1 - (F_[i] - F_[i - 1]) / h0);
+        const double b = 2.0 * (h0 + h1) - h0 * c[i - 1];
+        c[i] = h1 / b;
+        r[i] = (rhs - h0 * r[i - 1]) / b;
+      }
+      for (std::size_t i = n - 2; i >= 1; --i) M_[i] = r[i] - c[i] * M_[i + 1];
+    }
+  }
+}
+
+std::size_t Series::interval(double t) const {
+  // The interval [t_i, t_{i+1}] of positive length holding t; right-continuous at a step.
+  auto it = std::upper_bound(t_.begin(), t_.end(), t);
+  std::size_t i = it == t_.begin() ? 0 : static_cast<std::size_t>(it - t_.begin()) - 1;
+  if (i >= t_.size() - 1) i = t_.size() - 2;
+  while (i > 0 && t_[i + 1] == t_[i]) --i; // at the very end after a step
+  return i;
+}
+
+double Series::value(double t) const {
+  if (t <= t_.front()) return F_.front();
+  if (t >= t_.back()) return F_.back();
+  const std::size_t i = interval(t);
+  const double h = t_[i + 1] - t_[i], a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
+  double F = a * F_[i] + b * F_[i + 1];
+  if (interpolation_ == Interpolation::cubic)
+    F += ((a * a * a - a) * M_[i] + (b * b * b - b) * M_[i + 1]) * h * h / 6.0;
+  return F;
+}
+
+double Series::rate(double t) const {
+  if (t < t_.front() || t > t_.back()) return 0.0;
+  const std::size_t i = interval(t);
+  const double h = t_[i + 1] - t_[i], a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
+  double dF = (F_[i + 1] - F_[i]) / h;
+  if (interpolation_ == Interpolation::cubic)
+    dF += (-(3 * a * a - 1) * M_[i] + (3 * b * b - 1) * M_[i + 1]) * h / 6.0;
+  return dF;
+}
+
+double Series::amplitude_bound() const {
+  double m = 0.0;
+  for (double F : F_) m = std::max(m, std::abs(F));
+  if (interpolation_ == Interpolation::cubic) {
+    // Sample each interval at 65 points; between samples delta = h/64 apart a function with
+    // |F''| <= K exceeds the larger sample by at most K delta^2 / 8. On a spline interval F'' is
+    // linear between M_i and M_{i+1}, so K = max(|M_i|, |M_{i+1}|): the sum is an upper bound.
+    for (std::size_t i = 0; i + 1 < t_.size(); ++i) {
+      const double h = t_[i + 1] - t_[i], delta = h / 64.0;
+      double sampled = 0.0;
+      for (int k = 0; k <= 64; ++k) sampled = std::max(sampled, std::abs(value(t_[i] + delta * k)));
+      const double K = std::max(std::abs(M_[i]), std::abs(M_[i + 1]));
+      m = std::max(m, sampled + K * delta * delta / 8.0);
+    }
+  }
+  return m;
+}
+
+double Series::min_spacing() const {
+  double h = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < t_.size(); ++i)
+    if (t_[i + 1] > t_[i]) h = std::min(h, t_[i + 1] - t_[i]);
+  return h;
+}
+
+Series read_series_csv(const std::filesystem::path& file, Series::Interpolation interpolation) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read the series file");
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(file.string() + ": empty series file");
+  std::vector<double> t, F;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    std::istringstream row(line);
+    std::string a, b, extra;
+    if (!std::getline(row, a, ',') || !std::getline(row, b, ',') || std::getline(row, extra, ','))
+      throw std::runtime_error(file.string() + ":" + std::to_string(number) +
+                               ": expected two columns t,F");
+    try {
+      std::size_t pa = 0, pb = 0;
+      const double ta = std::stod(a, &pa), Fb = std::stod(b, &pb);
+      if (a.find_first_not_of(" \t", pa) != std::string::npos ||
+          b.find_first_not_of(" \t", pb) != std::string::npos)
+        throw std::invalid_argument("trailing characters");
+      t.push_back(ta);
+      F.push_back(Fb);
+    } catch (const std::exception&) {
+      throw std::runtime_error(file.string() + ":" + std::to_string(number) +
+                               ": not two numbers: '" + line + "'");
+    }
+  }
+  try {
+    return Series(std::move(t), std::move(F), interpolation);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+}
+
 double AxisForcing::value(double t) const {
-  double F = 0.0;
+  double F = series_ ? series_->value(t) : 0.0;
   for (const Harmonic& h : harmonics_) F += h.beta * std::cos(h.Omega * t + h.phi);
   return F;
 }
 
 double AxisForcing::rate(double t) const {
-  double dF = 0.0;
+  double dF = series_ ? series_->rate(t) : 0.0;
   for (const Harmonic& h : harmonics_) dF -= h.beta * h.Omega * std::sin(h.Omega * t + h.phi);
   return dF;
 }
 
 bool AxisForcing::unforced() const {
+  if (series_) return false;
   return std::all_of(harmonics_.begin(), harmonics_.end(),
                      [](const Harmonic& h) { return h.beta == 0.0; });
 }
 
 double AxisForcing::amplitude_bound() const {
-  double b = 0.0;
+  double b = series_ ? series_->amplitude_bound() : 0.0;
   for (const Harmonic& h : harmonics_) b += std::abs(h.beta);
   return b;
 }
 
 double AxisForcing::max_frequency() const {
-  double w = 0.0;
+  double w = series_ ? std::numbers::pi / series_->min_spacing() : 0.0;
   for (const Harmonic& h : harmonics_)
     if (h.beta != 0.0) w = std::max(w, std::abs(h.Omega));
   return w;
+}
+
+const std::vector<double>& AxisForcing::breakpoints() const {
+  static const std::vector<double> none;
+  return series_ ? series_->times() : none;
+}
+
+double Forcing::next_breakpoint(double t) const {
+  double next = std::numeric_limits<double>::infinity();
+  for (const AxisForcing* a : {&x, &y}) {
+    const auto& b = a->breakpoints();
+    auto it = std::upper_bound(b.begin(), b.end(), t);
+    if (it != b.end()) next = std::min(next, *it);
+  }
+  return next;
 }
 
 std::vector<double> AxisForcing::frequencies() const {

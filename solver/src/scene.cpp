@@ -102,6 +102,7 @@ double effective_atol(const RunSettings& run) {
 
 std::optional<double> statistics_period(const Scene& scene) {
   if (scene.run.period) return scene.run.period;
+  if (!scene.forcing.harmonic_only()) return std::nullopt; // a time series has no period
   std::vector<double> w = scene.forcing.x.frequencies();
   for (double o : scene.forcing.y.frequencies()) w.push_back(o);
   if (w.empty()) return 2.0 * std::numbers::pi; // unforced: the natural period

@@ -7,7 +7,9 @@ Solution solve(const Scene& scene, const SolveOptions& options) {
   if (scene.run.model != Model::exact) return solve_xia(scene, options);
   if (effective_method(scene.run) == Method::moreau) return solve_exact_moreau(scene, options);
   // Model only what the scene requires: motion that stays on a line is a 1-D problem.
-  if (collinear_direction(scene)) return solve_exact_analytic_1d(scene, options);
+  // (The closed-form slides need harmonic forcing; a time series runs the event solver.)
+  if (scene.forcing.harmonic_only() && collinear_direction(scene))
+    return solve_exact_analytic_1d(scene, options);
   return solve_exact_event(scene, options);
 }
 

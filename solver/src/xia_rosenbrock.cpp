@@ -37,7 +37,9 @@ Solution solve_xia_rosenbrock4(const Scene& scene, const SolveOptions& options) 
   rec.accept(t, scene.start);
   while (t < rec.t_end) {
     if (rec.over_budget()) break;
-    dt = std::min({dt, rec.max_dt, rec.t_end - t});
+    // Never step across the end or a breakpoint of the forcing (a series' sample time).
+    dt = std::min({dt, rec.max_dt, rec.t_end - t,
+                   scene.forcing.next_breakpoint(t + 1e-12 * std::max(1.0, t)) - t});
     const double t_before = t;
     if (stepper.try_step(std::make_pair(rhs, jac), x, t, dt) == odeint::fail) {
       ++stats.rejected;

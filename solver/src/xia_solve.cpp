@@ -40,7 +40,9 @@ Solution solve_dopri5(const Scene& scene, const SolveOptions& options) {
   rec.accept(t, s);
   while (t < rec.t_end) {
     if (rec.over_budget()) break;
-    dt = std::min({dt, rec.max_dt, rec.t_end - t});
+    // Never step across the end or a breakpoint of the forcing (a series' sample time).
+    dt = std::min({dt, rec.max_dt, rec.t_end - t,
+                   scene.forcing.next_breakpoint(t + 1e-12 * std::max(1.0, t)) - t});
     const double t_before = t;
     if (stepper.try_step(sys, s, t, dt) == odeint::fail) {
       ++stats.rejected;

@@ -1,5 +1,7 @@
 #pragma once
 // The external forcing of one axis, F(t) (dimensionless Eq. 8 -> Eqs. 10-12).
+#include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -14,13 +16,48 @@ struct Harmonic {
   double phi = 0.0;
 };
 
-/// The forcing of one axis: a sum of harmonic terms. No term (or only beta = 0 terms) means the
-/// axis is unforced. Solvers use only value(), rate() and the bounds, so other kinds of forcing
-/// (time series) can be added behind the same interface.
+/// A sampled forcing F(t_i) = F_i (a time series), interpolated linearly (default) or with a
+/// natural cubic spline. Linear interpolation allows a repeated time, t_i == t_{i+1}: a step of
+/// F at t_i (right-continuous). Outside [t_0, t_n] the end values hold (scenes refuse runs that
+/// outlast the series).
+class Series {
+public:
+  enum class Interpolation { linear, cubic };
+  /// Throws std::invalid_argument when t is not non-decreasing (strictly increasing for cubic),
+  /// has fewer than 2 points, or holds a non-finite value.
+  Series(std::vector<double> t, std::vector<double> F, Interpolation interpolation);
+  double value(double t) const;
+  double rate(double t) const;
+  double begin() const { return t_.front(); }
+  double end() const { return t_.back(); }
+  Interpolation interpolation() const { return interpolation_; }
+  const std::vector<double>& times() const { return t_; }
+  const std::vector<double>& values() const { return F_; }
+  /// max |F(t)| over the series, exact for both interpolations.
+  double amplitude_bound() const;
+  /// The smallest positive spacing of the sample times.
+  double min_spacing() const;
+
+private:
+  std::size_t interval(double t) const;
+  std::vector<double> t_, F_;
+  std::vector<double> M_; // second derivatives of the cubic spline at the knots
+  Interpolation interpolation_;
+};
+
+/// Reads a series from CSV: a header line, then rows "t,F". Throws std::runtime_error with the
+/// line number on a malformed file.
+Series read_series_csv(const std::filesystem::path& file, Series::Interpolation interpolation);
+
+/// The forcing of one axis: a sum of harmonic terms plus, optionally, a time series. No term
+/// (or only beta = 0 terms) and no series means the axis is unforced. Solvers use only value(),
+/// rate(), the bounds and the breakpoints, so any kind of forcing fits behind this interface.
 class AxisForcing {
 public:
   AxisForcing() = default;
   explicit AxisForcing(std::vector<Harmonic> harmonics) : harmonics_(std::move(harmonics)) {}
+  AxisForcing(std::vector<Harmonic> harmonics, std::shared_ptr<const Series> series)
+      : harmonics_(std::move(harmonics)), series_(std::move(series)) {}
   static AxisForcing harmonic(double beta, double Omega, double phi) {
     return AxisForcing({Harmonic{beta, Omega, phi}});
   }
@@ -29,14 +66,23 @@ public:
   double rate(double t) const;  ///< dF/dt
   double operator()(double t) const { return value(t); }
   bool unforced() const;          ///< F(t) == 0 for all t
-  double amplitude_bound() const; ///< sum of |beta|, an upper bound of |F|
-  double max_frequency() const;   ///< largest Omega of a forced term (0 when unforced)
-  /// Frequencies Omega of the forced terms (beta != 0).
+  double amplitude_bound() const; ///< an upper bound of |F(t)| (sum of |beta| + series bound)
+  /// Largest Omega of a forced term (0 when unforced); a series counts as its Nyquist frequency
+  /// pi / (smallest sample spacing), so samplers resolve it.
+  double max_frequency() const;
+  /// Frequencies Omega of the forced harmonic terms (beta != 0).
   std::vector<double> frequencies() const;
   const std::vector<Harmonic>& harmonics() const { return harmonics_; }
+  const Series* series() const { return series_.get(); }
+  /// True when F is a pure sum of harmonics (closed-form solvers need that).
+  bool harmonic_only() const { return !series_; }
+  /// Times where F or a low derivative is discontinuous (the series' sample times): adaptive
+  /// solvers stop there instead of stepping across.
+  const std::vector<double>& breakpoints() const;
 
 private:
   std::vector<Harmonic> harmonics_;
+  std::shared_ptr<const Series> series_;
 };
 
 /// Both axes: F(t) = (F_x(t), F_y(t)).
@@ -46,6 +92,9 @@ struct Forcing {
   Vec2 value(double t) const { return {x.value(t), y.value(t)}; }
   Vec2 rate(double t) const { return {x.rate(t), y.rate(t)}; }
   double max_frequency() const;
+  bool harmonic_only() const { return x.harmonic_only() && y.harmonic_only(); }
+  /// The first breakpoint of either axis strictly after t (infinity when none).
+  double next_breakpoint(double t) const;
 };
 
 /// The common period T = 2 pi / gcd(Omega_1, Omega_2, ...) of the given frequencies, where one
