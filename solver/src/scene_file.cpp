@@ -399,6 +399,15 @@ void validate(const Scene& s, const Context& c) {
 
   // The statistics period and the run length.
   const std::optional<double> T = statistics_period(s);
+  const char* series_key = s.forcing.x.series()   ? "forcing.x.series"
+                           : s.forcing.y.series() ? "forcing.y.series"
+                                                  : nullptr;
+  if (!T && !r.duration && series_key)
+    c.fail("run.period",
+           std::string(": missing: time-series forcing (") + series_key +
+               ") has no period; give run.period (the statistics period, a finite number > 0) or "
+               "run.duration (the run length)",
+           time_allowed);
   if (!T && !r.duration) {
     std::vector<std::string> w;
     for (const AxisForcing* ax : axes)
@@ -417,6 +426,13 @@ void validate(const Scene& s, const Context& c) {
                "); at most 1e9 time units are allowed: lower run.periods or run.period, or give "
                "run.duration",
            periods_allowed);
+  for (int a = 0; a < 2; ++a)
+    if (const Series* ser = axes[a]->series(); ser && !(length <= ser->end()))
+      c.fail(r.duration ? "run.duration" : "run.periods",
+             ": the run lasts " + number_text(length) + " time units, longer than the series of " +
+                 (a == 0 ? "forcing.x" : "forcing.y") +
+                 " (it ends at t = " + number_text(ser->end()) + ")",
+             "a run no longer than the forcing series");
   const Method m = effective_method(r);
   if ((m == Method::rk4 || m == Method::moreau) && !(r.dt <= length))
     c.fail("run.dt",

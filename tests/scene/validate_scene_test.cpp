@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -207,4 +208,25 @@ TEST(DidYouMean, InMessages) {
   const std::string far = what("[system]\nmu_k = 0\nfrobnicate = 1\n");
   EXPECT_EQ(far.find("did you mean"), std::string::npos);
   EXPECT_NE(far.find("[system] allows: xi, xi_x, xi_y, mu_s, mu_k"), std::string::npos);
+}
+
+// Time series are built in code only for now (the scene key `series` is refused): a series scene
+// needs run.period or run.duration, and its run must not outlast the series.
+TEST(ValidateScene, TimeSeriesForcing) {
+  c2::Scene s = fig6();
+  auto series = std::make_shared<const c2::Series>(std::vector<double>{0.0, 50.0, 100.0},
+                                                   std::vector<double>{0.0, 1.0, 0.0},
+                                                   c2::Series::Interpolation::linear);
+  s.forcing.y = c2::AxisForcing({}, series);
+  EXPECT_EQ(error_key(s), "run.period");
+  s.run.duration = 100.0;
+  EXPECT_EQ(error_key(s), "");
+  s.run.duration = 100.5;
+  EXPECT_EQ(error_key(s), "run.duration");
+  s.run.duration.reset();
+  s.run.period = 10.0;
+  s.run.periods = 10;
+  EXPECT_EQ(error_key(s), "");
+  s.run.periods = 11;
+  EXPECT_EQ(error_key(s), "run.periods");
 }
