@@ -543,7 +543,7 @@ class Report:
                    Cell(f.get("title"), f"{fn}#/title") if "title" in f else Cell(text="")]
             for k in ("v-ok", "v-bad", "v-doc"):
                 n = cnt.get(k, 0)
-                row.append(Cell(text=str(n), verdict=False))
+                row.append(Cell(html_text=f'<span class="verdict {k}">{n}</span>' if n else "0", md=str(n)))
             row.append(Cell(f.get("passed"), f"{fn}#/passed") if "passed" in f else Cell(text=""))
             row.append(Cell(f.get("failed"), f"{fn}#/failed") if "failed" in f else Cell(text=""))
             row.append(Cell(f.get("timing_seconds"), f"{fn}#/timing_seconds")
