@@ -329,7 +329,7 @@ class Report:
                 raise SystemExit(f"make_report: error: {path}: 'checks' must be a list of objects")
             if not isinstance(data["figure"], str) or not re.fullmatch(r"[A-Za-z0-9_.-]+", data["figure"]):
                 raise SystemExit(f"make_report: error: {path}: 'figure' must be a simple name")
-            if data["figure"] != path.parent.name:
+            if path.parent.name not in (data["figure"], data["figure"] + "-full"):
                 self.warn(f"{path}: figure '{data['figure']}' differs from its folder name '{path.parent.name}'")
             data["_dir"] = path.parent
             data["_name"] = path.parent.name
@@ -337,10 +337,12 @@ class Report:
         names = [f["_name"] for f in self.figures]
 
         def order(f):
+            # a full study (folder <figure>-full, issue 5's --full) right after its figure
             n = f["_name"]
-            if n in FIGURE_ORDER:
-                return (0, FIGURE_ORDER.index(n), n)
-            if n == DENHARTOG:
+            base = n[:-5] if n.endswith("-full") else n
+            if base in FIGURE_ORDER:
+                return (0, FIGURE_ORDER.index(base), n)
+            if base == DENHARTOG:
                 return (2, 0, n)
             return (1, 0, n)
 
@@ -559,7 +561,9 @@ class Report:
         folder: Path = f["_dir"]
         src = lambda *parts: f"{fn}#{pointer(*parts)}"
         title = f.get("title") or fn
-        if fn == DENHARTOG:
+        if fn.endswith("-full"):
+            title += " (full study)"
+        if fn in (DENHARTOG, DENHARTOG + "-full"):
             d.heading(2, f"Den Hartog: {title}" if title != fn else "Den Hartog chart and agreement",
                       anchor=f"fig-{fn}")
         else:

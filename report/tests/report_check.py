@@ -78,10 +78,13 @@ def main() -> int:
     expect("0.30000000000000004" in md, "the Markdown twin prints full values")
     expect(all(f"fig-{n}" in html for n in ("fig3", "fig6", "denhartog", "beyond_timeseries")),
            "every results.json has a section, beyond_timeseries included")
-    expect(html.index('id="summary"') < html.index('id="fig-fig3"') < html.index('id="fig-fig6"')
+    expect(html.index('id="summary"') < html.index('id="fig-fig3"') < html.index('id="fig-fig3-full"')
+           < html.index('id="fig-fig6"')
            < html.index('id="fig-beyond_timeseries"') < html.index('id="fig-denhartog"')
            < html.index('id="benchmarks"') < html.index('id="errata"') < html.index('id="appendix"'),
-           "sections in order: summary, figures, Den Hartog, benchmarks, errata, appendix")
+           "sections in order: summary, figures (a full study after its figure), Den Hartog, benchmarks, "
+           "errata, appendix")
+    expect("warning" not in r.stderr, "no warnings on the fixture", r.stderr)
     expect(html.count('data-table="summary-claims"') == 1 and
            len(re.findall(r'<tr data-figure="fig6" data-claim', html)) == len(fig6["claims"]),
            "the summary table lists every claim")
