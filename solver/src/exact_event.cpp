@@ -212,6 +212,148 @@ struct SlipSystem {
   }
 };
 
+/// The slide at very low speed: the friction direction relaxes on the time scale |v|/mu_k
+/// (d(mu_k e)/dv = mu_k (I - e e^T)/|v|), which makes the slow creep after a breakaway at
+/// |F_in| = mu_k stiff for explicit steps. This is odeint's rosenbrock4 (Shampine's L-stable
+/// 4(3) pair, the coefficients of odeint's default_rosenbrock_coefficients) ported to
+/// std::array (Boost 1.74's uBLAS does not compile as C++20) with the analytic Jacobian.
+class Creep {
+public:
+  Creep(const SlipSystem& slip, double atol, double rtol) : f_(slip), atol_(atol), rtol_(rtol) {}
+
+  /// One step of size dt from (x, t): xout and the embedded error estimate.
+  void step(const State& x, double t, State& xout, double dt, State& err) const {
+    constexpr double gamma = 0.25, d1 = 0.25, d2 = -0.1043, d3 = 0.1035,
+                     d4 = 0.3620000000000023e-01, c2 = 0.386, c3 = 0.21, c4 = 0.63;
+    constexpr double c21 = -0.5668800000000000e+01, a21 = 0.1544000000000000e+01;
+    constexpr double c31 = -0.2430093356833875e+01, c32 = -0.2063599157091915e+00;
+    constexpr double a31 = 0.9466785280815826e+00, a32 = 0.2557011698983284e+00;
+    constexpr double c41 = -0.1073529058151375e+00, c42 = -0.9594562251023355e+01,
+                     c43 = -0.2047028614809616e+02;
+    constexpr double a41 = 0.3314825187068521e+01, a42 = 0.2896124015972201e+01,
+                     a43 = 0.9986419139977817e+00;
+    constexpr double c51 = 0.7496443313967647e+01, c52 = -0.1024680431464352e+02,
+                     c53 = -0.3399990352819905e+02, c54 = 0.1170890893206160e+02;
+    constexpr double a51 = 0.1221224509226641e+01, a52 = 0.6019134481288629e+01,
+                     a53 = 0.1253708332932087e+02, a54 = -0.6878860361058950e+00;
+    constexpr double c61 = 0.8083246795921522e+01, c62 = -0.7981132988064893e+01,
+                     c63 = -0.3152159432874371e+02, c64 = 0.1631930543123136e+02,
+                     c65 = -0.6058818238834054e+01;
+    double M[4][4];
+    State dfdt, dx, g1, g2, g3, g4, g5, xt, dn;
+    f_(x, dx, t);
+    jacobian(x, t, dt, dx, M, dfdt);
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) M[r][c] = -M[r][c];
+      M[r][r] += 1.0 / (gamma * dt);
+    }
+    int piv[4];
+    lu(M, piv);
+    for (int i = 0; i < 4; ++i) g1[i] = dx[i] + dt * d1 * dfdt[i];
+    solve(M, piv, g1);
+    for (int i = 0; i < 4; ++i) xt[i] = x[i] + a21 * g1[i];
+    f_(xt, dn, t + c2 * dt);
+    for (int i = 0; i < 4; ++i) g2[i] = dn[i] + dt * d2 * dfdt[i] + c21 * g1[i] / dt;
+    solve(M, piv, g2);
+    for (int i = 0; i < 4; ++i) xt[i] = x[i] + a31 * g1[i] + a32 * g2[i];
+    f_(xt, dn, t + c3 * dt);
+    for (int i = 0; i < 4; ++i)
+      g3[i] = dn[i] + dt * d3 * dfdt[i] + (c31 * g1[i] + c32 * g2[i]) / dt;
+    solve(M, piv, g3);
+    for (int i = 0; i < 4; ++i) xt[i] = x[i] + a41 * g1[i] + a42 * g2[i] + a43 * g3[i];
+    f_(xt, dn, t + c4 * dt);
+    for (int i = 0; i < 4; ++i)
+      g4[i] = dn[i] + dt * d4 * dfdt[i] + (c41 * g1[i] + c42 * g2[i] + c43 * g3[i]) / dt;
+    solve(M, piv, g4);
+    for (int i = 0; i < 4; ++i)
+      xt[i] = x[i] + a51 * g1[i] + a52 * g2[i] + a53 * g3[i] + a54 * g4[i];
+    f_(xt, dn, t + dt);
+    for (int i = 0; i < 4; ++i)
+      g5[i] = dn[i] + (c51 * g1[i] + c52 * g2[i] + c53 * g3[i] + c54 * g4[i]) / dt;
+    solve(M, piv, g5);
+    for (int i = 0; i < 4; ++i) xt[i] += g5[i];
+    f_(xt, dn, t + dt);
+    for (int i = 0; i < 4; ++i)
+      err[i] = dn[i] + (c61 * g1[i] + c62 * g2[i] + c63 * g3[i] + c64 * g4[i] + c65 * g5[i]) / dt;
+    solve(M, piv, err);
+    for (int i = 0; i < 4; ++i) xout[i] = xt[i] + err[i];
+  }
+
+  /// A controlled step (rosenbrock4_controller's rule): true and (x1, t + dt) when accepted;
+  /// dt becomes the next proposal either way.
+  bool try_step(const State& x, double t, State& x1, double& dt) const {
+    State err;
+    step(x, t, x1, dt, err);
+    double e = 0.0;
+    for (int i = 0; i < 4; ++i)
+      e = std::max(e,
+                   std::abs(err[i]) / (atol_ + rtol_ * std::max(std::abs(x[i]), std::abs(x1[i]))));
+    const double fac = std::clamp(std::pow(e, 0.25) / 0.9, 1.0 / 6.0, 5.0);
+    const double dt_new = dt / fac;
+    if (!(e <= 1.0)) {
+      dt = std::isfinite(dt_new) ? dt_new : dt / 6.0;
+      return false;
+    }
+    dt = dt_new;
+    return true;
+  }
+
+private:
+  // At rest (the start of a slide) the friction term's Jacobian is that of the speed the step
+  // reaches halfway along the start direction v_ref.
+  void jacobian(const State& x, double t, double dt, const State& dx, double J[4][4],
+                State& dfdt) const {
+    const System& sys = f_.scene->system;
+    const Vec2 v = velocity(x);
+    double sp = norm(v);
+    Vec2 e = sp > 0.0 ? v / sp : exact::unit_or_zero(f_.v_ref);
+    if (sp == 0.0) // |v'| dt / 2, or at a breakaway with |F_in| = mu_k: d|F_in|/dt dt^2 / 8
+      sp = std::max(0.5 * dt * std::hypot(dx[2], dx[3]),
+                    0.125 * dt * dt * std::abs(dot(e, f_.scene->forcing.rate(t))));
+    const double k = sp > 0.0 ? sys.mu_k / sp : 0.0;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) J[r][c] = 0.0;
+    J[0][2] = J[1][3] = 1.0;
+    J[2][0] = J[3][1] = -1.0;
+    J[2][2] = -sys.xi_x - k * (1.0 - e.x * e.x);
+    J[2][3] = J[3][2] = k * e.x * e.y;
+    J[3][3] = -sys.xi_y - k * (1.0 - e.y * e.y);
+    const Vec2 dF = f_.scene->forcing.rate(t);
+    dfdt = {0.0, 0.0, dF.x, dF.y};
+  }
+  static void lu(double M[4][4], int piv[4]) {
+    for (int i = 0; i < 4; ++i) piv[i] = i;
+    for (int k = 0; k < 4; ++k) {
+      int p = k;
+      for (int i = k + 1; i < 4; ++i)
+        if (std::abs(M[i][k]) > std::abs(M[p][k])) p = i;
+      if (p != k) {
+        std::swap(M[p], M[k]);
+        std::swap(piv[p], piv[k]);
+      }
+      for (int i = k + 1; i < 4; ++i) {
+        M[i][k] /= M[k][k];
+        for (int j = k + 1; j < 4; ++j) M[i][j] -= M[i][k] * M[k][j];
+      }
+    }
+  }
+  static void solve(const double M[4][4], const int piv[4], State& b) {
+    State y;
+    for (int i = 0; i < 4; ++i) {
+      y[i] = b[piv[i]];
+      for (int j = 0; j < i; ++j) y[i] -= M[i][j] * y[j];
+    }
+    for (int i = 3; i >= 0; --i) {
+      for (int j = i + 1; j < 4; ++j) y[i] -= M[i][j] * y[j];
+      y[i] /= M[i][i];
+    }
+    b = y;
+  }
+
+  const SlipSystem& f_;
+  double atol_, rtol_;
+};
+
 /// The same slide in the variable sigma with dt/dsigma = |v| (the approach to a stop): with
 /// v = |v| e the speed obeys d|v|/dt = F_in.e - mu_k and the direction de/dt = F_in,perp/|v|,
 /// which is singular at the stop (the (t* - t)^p terms). In sigma the system
@@ -368,6 +510,7 @@ private:
         odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
             atol_, rtol_, 1.0, 1.0));
     odeint::runge_kutta_fehlberg78<State> single;
+    const Creep creeper(sys, atol_, rtol_);
     v_peak_ = norm(velocity(x));
     while (t < t_end_) {
       const Vec2 v0 = velocity(x);
@@ -381,14 +524,14 @@ private:
       const Vec2 acc{a0[ivx], a0[ivy]};
       const double sdot = dot(acc, e);
       // The approach guard: the speed is predicted to vanish within a few steps while the
-      // direction still turns (|v| sin(angle to F_in) above atol): the (t* - t)^p terms would
-      // make the steps in t collapse, so the approach continues in sigma. A straight approach
-      // (collinear, or the angle converged below atol) stays in t and is located by the root.
+      // direction is not exactly along the line of F_in: the (t* - t)^p terms would make the
+      // steps in t collapse, so the approach continues in sigma. A straight approach (collinear
+      // motion, |v| sin(angle) at round-off) stays in t and its stop is located by the root.
       if (sp > 0.0 && sdot < 0.0 && sp / -sdot < approach_factor * std::max(dt_, h_out_)) {
         const Vec2 F_in = acc + sc.system.mu_k * e;
         const double nf = norm(F_in);
         const double turning = nf > 0.0 ? sp * std::abs(cross(e, F_in)) / nf : sp;
-        if (turning > atol_) {
+        if (turning > straight * atol_) {
           const SlideEnd r = approach(x, t);
           if (r != SlideEnd::end || t >= t_end_) return r;
           continue; // the speed grows again (a sharp turn), or the direction has converged
@@ -398,7 +541,20 @@ private:
       const bool to_end = dt == t_end_ - t;
       State x1;
       double t1 = t;
-      const auto res = stepper.try_step(sys, x, t1, x1, dt);
+      // Creep (speed far below what explicit steps resolve stably): rosenbrock4 in t.
+      // Stiff when the friction direction relaxes faster than the step: mu_k dt / |v| > 1/2 (from
+      // rest: always, the relaxation rate there is ~ mu_k / (|v'| tau)).
+      const bool creep = sp == 0.0 || sc.system.mu_k * dt > stiff * sp;
+      odeint::controlled_step_result res;
+      if (creep) {
+        const double h = dt;
+        const bool ok = creeper.try_step(x, t, x1, dt);
+        if (ok) t1 = t + h;
+        res = ok ? odeint::success : odeint::fail;
+        if (diag_ && ok) ++diag_->creep_steps;
+      } else {
+        res = stepper.try_step(sys, x, t1, x1, dt);
+      }
       if (res == odeint::fail) {
         ++sol_.stats.rejected;
         dt_ = dt;
@@ -415,6 +571,12 @@ private:
       // round-off of the slide's speed, else a sharp turn: retry with a shorter step.
       std::optional<double> t_stop;
       State x_stop{};
+      if (creep && dot(velocity(x1), sys.v_ref) <= 0.0) { // a stop while creeping: shorter steps
+        ++sol_.stats.rejected;
+        dt_ = 0.5 * (t1 - t);
+        if (underflow(t, dt_)) return SlideEnd::failed;
+        continue;
+      }
       if (dot(velocity(x1), sys.v_ref) <= 0.0) {
         const auto phi = [&](double tau) {
           State y;
@@ -442,7 +604,12 @@ private:
       const double t_last = t_stop.value_or(t1);
       for (double tk = (std::floor(t / h_out_) + 1.0) * h_out_; tk < t_last; tk += h_out_) {
         State y;
-        single.do_step(sys, x, t, y, tk - t);
+        if (creep) { // the stiff step's own method for the sample (an RK step would be unstable)
+          State err;
+          creeper.step(x, t, y, tk - t, err);
+        } else {
+          single.do_step(sys, x, t, y, tk - t);
+        }
         rec_.sample(Recorder::slip_sample(sc, tk, y, direction_of(velocity(y), e0)));
       }
       if (t_stop) {
@@ -478,6 +645,7 @@ private:
     double sigma = 0.0;
     double dsigma = std::min(dt_, h_out_) / norm(velocity(x));
     const double s_stop = stop_speed * v_peak_;
+    double s_entry = norm(velocity(x));
     if (diag_) ++diag_->approaches;
     const auto to_state = [](const State5& w) { return State{w[1], w[2], w[3], w[4]}; };
     while (true) {
@@ -532,28 +700,35 @@ private:
       last_direction_ = e;
       const Vec2 F_in = exact::input_force(sc.system, sc.forcing.value(t), position(x), v);
       const double rate = sc.system.mu_k - dot(F_in, e); // -d|v|/dt
-      if (sp1 <= s_stop && rate > 0.0) {
-        // The stop: the remaining time |v|/rate and distance |v|^2/(2 rate) to first order,
-        // both below round-off of the time and speed scales.
-        const double t_star = t + sp1 / rate;
-        if (t_star > t) rec_.sample(Recorder::slip_sample(sc, t, x, e));
-        if (t_star >= t_end_) {
-          t = t_end_;
-          return SlideEnd::end;
+      s_entry = std::min(s_entry, sp1);
+      if (rate > 0.0) {
+        // The stop by extrapolation once it is exact to 1e-14 in time: the remaining time is
+        // tau = |v|/rate to first order; rate changes by |F_in| sin^2(angle) through the turning
+        // direction (angle to the line of F_in) and by ~tau (|F'| + |v| + xi |a|) in time.
+        const double tau = sp1 / rate;
+        const double nf = norm(F_in);
+        const double sin2 = nf > 0.0 ? std::pow(cross(e, F_in) / nf, 2) : 0.0;
+        const Vec2 a = F_in - sc.system.mu_k * e;
+        const double drift =
+            norm(sc.forcing.rate(t)) + sp1 + std::max(sc.system.xi_x, sc.system.xi_y) * norm(a);
+        const double error = tau * (nf * sin2 + tau * drift) / rate;
+        if (error <= stop_time_error || sp1 <= s_stop) {
+          const double t_star = t + tau;
+          if (t_star > t) rec_.sample(Recorder::slip_sample(sc, t, x, e));
+          if (t_star >= t_end_) {
+            t = t_end_;
+            return SlideEnd::end;
+          }
+          t = t_star;
+          x = make_state(position(x) + (0.5 * sp1 * tau) * e, {});
+          if (diag_) ++diag_->stops;
+          dt_ = std::max(dt_, h_out_ / 8.0);
+          return SlideEnd::stop;
         }
-        t = t_star;
-        const Vec2 q = position(x) + (0.5 * sp1 * sp1 / rate) * e;
-        x = make_state(q, {});
-        if (diag_) ++diag_->stops;
-        dt_ = std::max(dt_, h_out_ / 8.0);
-        return SlideEnd::stop;
       }
       rec_.sample(Recorder::slip_sample(sc, t, x, e));
-      const double nf = norm(F_in);
-      const double turning = nf > 0.0 ? sp1 * std::abs(cross(e, F_in)) / nf : sp1;
-      if (rate < 0.0 || turning <= 0.1 * atol_) {
-        // the speed grows again, or the direction has converged (the (t* - t)^p terms are
-        // below atol): leave the approach, the steps in t locate the stop by the root
+      if (rate < 0.0 && sp1 > 2.0 * s_entry) {
+        // the speed grows again (a sharp turn, or a slow start): back to steps in t
         dt_ = std::max(sp1 * dsigma, 1e-6 * h_out_);
         return SlideEnd::end;
       }
@@ -561,8 +736,11 @@ private:
   }
 
   static constexpr double approach_factor = 4.0;
-  static constexpr double stop_speed = 1e-14; // relative to the slide's peak speed
-  static constexpr double stop_check = 1e-6;  // |v| at a located root: a stop, not a turn
+  static constexpr double stop_speed = 1e-14;      // relative to the slide's peak speed
+  static constexpr double stop_check = 1e-6;       // |v| at a located root: a stop, not a turn
+  static constexpr double stop_time_error = 1e-14; // extrapolated stop: bound of the time error
+  static constexpr double stiff = 0.5;             // mu_k dt / |v| above this: rosenbrock4
+  static constexpr double straight = 1e-6; // |v| sin(angle) / atol below this: a straight approach
 
   const Scene& scene_;
   const SolveOptions& options_;
