@@ -511,9 +511,9 @@ json convergence_figures(Results& res, const std::string& stem, const json& c) {
      << " u 1:2 w lp pt 5 t 'event on exact (p=" << o("event_rtol") << ")'\n"
      << "set title 'work-precision: error vs wall time'\nset xlabel 'seconds'\n"
      << "set format x '%g'\n"
-     << "plot " << f << " index " << ir << " u 5:2 w lp pt 7 t 'rk4', '' index " << im
-     << " u 5:2 w lp pt 5 t 'moreau', '' index " << id << " u 5:2 w lp pt 9 t 'dopri5', '' index "
-     << ie << " u 5:2 w lp pt 11 t 'event'\n";
+     << "plot " << f << " index " << ir << " u 4:2 w lp pt 7 t 'rk4', '' index " << im
+     << " u 4:2 w lp pt 5 t 'moreau', '' index " << id << " u 4:2 w lp pt 9 t 'dopri5', '' index "
+     << ie << " u 4:2 w lp pt 11 t 'event'\n";
   render(res, stem, gp.str(), 1100, 850,
          "Convergence: Xia's model against the exact one as alpha grows; fixed-step and adaptive "
          "methods against dt and rtol, with the fitted orders; work-precision.");

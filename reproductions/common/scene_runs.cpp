@@ -1,0 +1,151 @@
+// Scene runs with every model, stop counts and the standard panels (scene_runs.hpp).
+#include "scene_runs.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace coulomb2d::repro {
+
+StopCounts stop_counts(const Run& r) {
+  StopCounts c;
+  const Interval w = r.an.window;
+  auto count = [&](auto const& v) {
+    double n = 0;
+    for (const auto& i : v)
+      if (i.begin > w.begin && i.begin < w.end) ++n;
+    return n;
+  };
+  c.whole = count(r.an.stick_intervals);
+  c.x = count(r.an.stick_x);
+  c.y = count(r.an.stick_y);
+  const double T = w.length();
+  auto cycles = [&](const AxisForcing& f) {
+    const double O = f.max_frequency();
+    return O > 0 ? T * O / (2 * std::numbers::pi) : NAN;
+  };
+  c.x_cycles = cycles(r.scene.forcing.x);
+  c.y_cycles = cycles(r.scene.forcing.y);
+  c.per_x_cycle = c.whole / c.x_cycles;
+  c.per_y_cycle = c.whole / c.y_cycles;
+  return c;
+}
+
+json stop_json(const StopCounts& c) {
+  auto n = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  return {{"whole_mass_per_period", c.whole},
+          {"x_component_per_period", c.x},
+          {"y_component_per_period", c.y},
+          {"x_cycles_in_period", n(c.x_cycles)},
+          {"y_cycles_in_period", n(c.y_cycles)},
+          {"whole_mass_per_x_cycle", n(c.per_x_cycle)},
+          {"whole_mass_per_y_cycle", n(c.per_y_cycle)}};
+}
+
+SceneRuns run_all(Results& res, const std::string& name, const std::string& file, double alpha) {
+  SceneRuns s;
+  s.name = name;
+  s.file = file;
+  s.alpha = alpha;
+  const Scene base = load_scene(res.options(), file);
+  s.exact = run(name + " exact", with_model(base, Model::exact));
+  s.xia = run(name + " xia", with_model(base, Model::xia, alpha));
+  s.iso = run(name + " xia-isotropic", with_model(base, Model::xia_isotropic, alpha));
+  Scene lit = with_model(base, Model::xia, alpha);
+  lit.run.stick_resultant = StickResultant::literal;
+  lit.run.method = Method::rk4;
+  lit.run.dt = 1e-3;
+  s.literal = run(name + " xia literal", lit);
+  for (const Run* r : {&s.exact, &s.xia, &s.iso, &s.literal}) {
+    json e = scene_entry(*r, file);
+    e["stops"] = stop_json(stop_counts(*r));
+    res.scene(e);
+    res.note(r->label + ": " + r->sol.solver + " " + std::string(to_string(r->sol.status)) + " " +
+             r->sol.message + ", orbit " + r->an.shape.orbit + ", max|x| " + fmt(r->an.max_abs_x) +
+             ", max|y| " + fmt(r->an.max_abs_y) + ", stops " + fmt(stop_counts(*r).whole) +
+             ", stick " + fmt(r->an.stick_fraction) + ", " + fmt(r->seconds, 3) + " s");
+  }
+  return s;
+}
+
+void check_runs_finished(Results& res, const std::string& prefix, const SceneRuns& s) {
+  for (const Run* r : {&s.exact, &s.xia, &s.iso}) {
+    const std::string m(to_string(r->scene.run.model));
+    res.check_true(prefix + "_" + m + "_finished", r->sol.ok(), Kind::quantitative,
+                   r->sol.solver + ": " + std::string(to_string(r->sol.status)) + " " +
+                       r->sol.message);
+    res.check_true(prefix + "_" + m + "_steady", r->an.steady, Kind::quantitative,
+                   "periodic residual |state(t_end) - state(t_end - T)| = " +
+                       fmt(r->an.steady_residual) + " <= 1e-6 (1 + extent + max speed)");
+  }
+}
+
+json reading_comparison(const SceneRuns& s) {
+  auto one = [](const Run& r) {
+    const StopCounts c = stop_counts(r);
+    return json{{"solver", r.sol.solver},
+                {"status", std::string(to_string(r.sol.status))},
+                {"orbit", r.an.shape.orbit},
+                {"max_abs_x", r.an.max_abs_x},
+                {"max_abs_y", r.an.max_abs_y},
+                {"stops_per_period", c.whole},
+                {"stops_per_x_cycle", std::isfinite(c.per_x_cycle) ? json(c.per_x_cycle) : json()},
+                {"stops_per_y_cycle", std::isfinite(c.per_y_cycle) ? json(c.per_y_cycle) : json()},
+                {"stick_fraction", r.an.stick_fraction},
+                {"steady", r.an.steady}};
+  };
+  return {{"exact", one(s.exact)},
+          {"xia_consistent", one(s.xia)},
+          {"xia_isotropic", one(s.iso)},
+          {"xia_literal_rk4", one(s.literal)}};
+}
+
+void scene_panels(Results& res, const SceneRuns& s, const std::string& stem,
+                  const std::string& title, const std::string& caption) {
+  DataFile d(res.out() / (stem + ".dat"));
+  const int ie = trajectory_block(d, s.exact, "exact");
+  const int ix_ = trajectory_block(d, s.xia, "xia alpha " + fmt(s.alpha));
+  const int ii = trajectory_block(d, s.iso, "xia-isotropic alpha " + fmt(s.alpha));
+  const int ic = d.block("limit circle mu_s", "Fx Fy");
+  const double mu_s = s.exact.scene.system.mu_s;
+  for (int j = 0; j <= 360; ++j) {
+    const double a = 2 * std::numbers::pi * j / 360;
+    d.row({mu_s * std::cos(a), mu_s * std::sin(a)});
+  }
+  d.write();
+  const std::string f = "'" + d.name() + "'";
+  std::ostringstream gp;
+  auto plot3 = [&](const std::string& cols, const std::string& style = "l") {
+    gp << "plot " << f << " index " << ie << " u " << cols << " w " << style
+       << " lw 2 lc rgb 'black' t 'exact', '' index " << ix_ << " u " << cols << " w " << style
+       << " lw 1.5 dt 2 lc rgb '#d62728' t 'Xia {/Symbol a}=" << fmt(s.alpha) << "', '' index "
+       << ii << " u " << cols << " w " << style
+       << " lw 1.5 dt 3 lc rgb '#1f77b4' t 'Xia isotropic'";
+  };
+  gp << "set multiplot layout 2,4 title \"" << title << "\"\n"
+     << "set grid\nset key top right font ',7' opaque\nset xlabel 't'\n";
+  gp << "set title 'displacement x(t)'\nset ylabel 'x'\n";
+  plot3("1:2");
+  gp << "\nset title 'displacement y(t)'\nset ylabel 'y'\n";
+  plot3("1:3");
+  gp << "\nset title 'phase diagram (x, dx/dt)'\nset xlabel 'x'\nset ylabel 'dx/dt'\n";
+  plot3("2:4");
+  gp << "\nset title 'phase diagram (y, dy/dt)'\nset xlabel 'y'\nset ylabel 'dy/dt'\n";
+  plot3("3:5");
+  gp << "\nset title 'orbit y against x'\nset xlabel 'x'\nset ylabel 'y'\nset size ratio -1\n";
+  plot3("2:3");
+  gp << "\nset title 'friction locus and limit circle {/Symbol m}_s'\nset xlabel "
+        "'F_{{/Symbol m}x}'\nset ylabel 'F_{{/Symbol m}y}'\n";
+  plot3("6:7", "p pt 7 ps 0.3");
+  gp << ", " << f << " index " << ic << " u 1:2 w l dt 4 lc rgb 'gray40' t 'limit {/Symbol m}_s'\n"
+     << "set size noratio\nset title 'friction direction angle {/Symbol q}(t)'\nset xlabel 't'\n"
+     << "set ylabel '{/Symbol q} [rad]'\nset yrange [-3.3:3.3]\n";
+  plot3("1:9", "p pt 7 ps 0.25");
+  gp << "\nset yrange [*:*]\nset title '|F_{/Symbol m}|(t) and the limit {/Symbol m}_s'\n"
+     << "set ylabel '|F_{/Symbol m}|'\n";
+  plot3("1:8");
+  gp << ", " << mu_s << " w l dt 4 lc rgb 'gray40' t '{/Symbol m}_s'\n";
+  render(res, stem, gp.str(), 1800, 850, caption);
+}
+
+} // namespace coulomb2d::repro
