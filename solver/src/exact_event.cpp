@@ -524,14 +524,13 @@ private:
       const Vec2 acc{a0[ivx], a0[ivy]};
       const double sdot = dot(acc, e);
       // The approach guard: the speed is predicted to vanish within a few steps while the
-      // direction is not exactly along the line of F_in: the (t* - t)^p terms would make the
-      // steps in t collapse, so the approach continues in sigma. A straight approach (collinear
-      // motion, |v| sin(angle) at round-off) stays in t and its stop is located by the root.
+      // direction is not along the line of F_in: the (t* - t)^p terms would make the steps in t
+      // collapse, so the approach continues in sigma. A straight approach (collinear motion, the
+      // angle at round-off, |sin| <= 1e-13) stays in t and its stop is located by the root.
       if (sp > 0.0 && sdot < 0.0 && sp / -sdot < approach_factor * std::max(dt_, h_out_)) {
         const Vec2 F_in = acc + sc.system.mu_k * e;
         const double nf = norm(F_in);
-        const double turning = nf > 0.0 ? sp * std::abs(cross(e, F_in)) / nf : sp;
-        if (turning > straight * atol_) {
+        if (std::abs(cross(e, F_in)) > straight * nf) {
           const SlideEnd r = approach(x, t);
           if (r != SlideEnd::end || t >= t_end_) return r;
           continue; // the speed grows again (a sharp turn), or the direction has converged
@@ -542,9 +541,16 @@ private:
       State x1;
       double t1 = t;
       // Creep (speed far below what explicit steps resolve stably): rosenbrock4 in t.
-      // Stiff when the friction direction relaxes faster than the step: mu_k dt / |v| > 1/2 (from
-      // rest: always, the relaxation rate there is ~ mu_k / (|v'| tau)).
-      const bool creep = sp == 0.0 || sc.system.mu_k * dt > stiff * sp;
+      // Stiff when the friction direction relaxes faster than the step, mu_k dt / |v| > 1/2,
+      // while the speed grows; from rest always (the relaxation rate there is ~ mu_k/(|v'| tau))
+      // unless F_in keeps its direction (a straight start: no perpendicular dynamics).
+      const Vec2 dF = sc.forcing.rate(t);
+      const bool turning_start = std::abs(cross(e0, dF)) > 1e-12 * norm(dF);
+      const Vec2 F_now = acc + sc.system.mu_k * e;
+      const bool straight_now = std::abs(cross(e, F_now)) <= straight * norm(F_now);
+      const bool creep = sp == 0.0
+                             ? turning_start
+                             : !straight_now && sdot >= 0.0 && sc.system.mu_k * dt > stiff * sp;
       odeint::controlled_step_result res;
       if (creep) {
         const double h = dt;
@@ -740,7 +746,7 @@ private:
   static constexpr double stop_check = 1e-6;       // |v| at a located root: a stop, not a turn
   static constexpr double stop_time_error = 1e-14; // extrapolated stop: bound of the time error
   static constexpr double stiff = 0.5;             // mu_k dt / |v| above this: rosenbrock4
-  static constexpr double straight = 1e-6; // |v| sin(angle) / atol below this: a straight approach
+  static constexpr double straight = 1e-13;        // |sin(angle(v, F_in))| below: a straight motion
 
   const Scene& scene_;
   const SolveOptions& options_;
