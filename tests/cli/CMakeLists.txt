@@ -6,7 +6,7 @@ add_test(NAME cli_bad_input
                  $<TARGET_FILE:coulomb2d> ${PROJECT_SOURCE_DIR}/tests/scene/invalid)
 set_tests_properties(cli_bad_input PROPERTIES LABELS cli TIMEOUT 600)
 
-set(COULOMB2D_CONTRACT_MODELS "xia,xia-isotropic" CACHE STRING
+set(COULOMB2D_CONTRACT_MODELS "xia,xia-isotropic,exact,moreau" CACHE STRING
     "Models the shared contract checker runs, comma-separated (widened as models arrive)")
 set(COULOMB2D_CONTRACT_FLAGS "" CACHE STRING
     "Extra arguments of the shared contract checker, a CMake list (e.g. --skip-reference)")
