@@ -136,10 +136,15 @@ void Recorder::sample(const Sample& s) {
 }
 
 bool Recorder::event(EventKind kind, const Sample& before, const Sample& after) {
-  sol_.events.push_back({kind, after.t, position(after.state)});
-  ++sol_.stats.events;
   sample(before);
   sample(after);
+  return mark(kind, after.t, position(after.state));
+}
+
+bool Recorder::mark(EventKind kind, double t, Vec2 q) {
+  sol_.events.push_back({kind, t, q});
+  ++sol_.stats.events;
+  const Sample after{t, {}, {}, {}, 0.0, Mode::slip};
   if (ring_.size() < static_cast<std::size_t>(chatter_events) + 1) {
     ring_.push_back(after.t);
   } else {

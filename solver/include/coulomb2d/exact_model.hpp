@@ -66,6 +66,8 @@ public:
   /// Records an event (always) and its before/after samples (from record_from on). Returns false
   /// when the chatter guard or the event budget fired: the solution's status is then set.
   bool event(EventKind kind, const Sample& before, const Sample& after);
+  /// An event without its two samples (time-stepping: the switch lies inside a step).
+  bool mark(EventKind kind, double t, Vec2 q);
   /// A stick interval; kept only when it has positive length.
   void stick(double begin, double end, Vec2 q);
   void fail(Status status, std::string message);
