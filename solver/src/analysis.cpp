@@ -114,8 +114,8 @@ std::vector<Interval> exactly_zero(const Solution& sol, Interval w, int k) {
     }
     std::size_t j = i;
     while (j + 1 < s.size() && s[j + 1].state[2 + k] == 0.0) ++j;
-    const double b = std::max(s[i].t, w.begin), e = std::min(s[j].t, w.end);
-    if (e > b) out.push_back({b, e});
+    // The true ends (not clipped): a stop is counted in the period where it begins.
+    if (s[j].t > s[i].t && s[j].t > w.begin && s[i].t < w.end) out.push_back({s[i].t, s[j].t});
     i = j + 1;
   }
   return out;
@@ -208,6 +208,9 @@ Analysis analyse(const Scene& scene, const Solution& sol) {
   an.window = {std::max(sol.t_begin, t1 - T), t1};
   const Interval w = an.window;
   const double W = w.length();
+  // Intervals are searched from one period before the window, so that one which began before it
+  // keeps its true beginning and is not counted as a stop of this period.
+  const Interval lookback{std::max(sol.t_begin, w.begin - T), w.end};
   if (sol.samples.size() < 2 || W <= 0) {
     an.shape.orbit = "rest";
     an.steady_residual = nan;
@@ -255,19 +258,23 @@ Analysis analyse(const Scene& scene, const Solution& sol) {
         whole.push_back({s.begin, s.end});
       }
     }
-    an.stick_x = exactly_zero(sol, w, 0);
-    an.stick_y = exactly_zero(sol, w, 1);
+    an.stick_x = exactly_zero(sol, lookback, 0);
+    an.stick_y = exactly_zero(sol, lookback, 1);
   } else {
     an.stick_speed = scene.run.stick_speed * vmax;
     const double min_len = scene.run.stick_min_duration * T;
-    whole = below(
-        sol, w, [](const State& s) { return norm(velocity(s)); }, an.stick_speed, min_len);
+    auto in_window = [&](std::vector<Interval> v) {
+      std::erase_if(v, [&](const Interval& i) { return i.end <= w.begin || i.begin >= w.end; });
+      return v;
+    };
+    auto speed = [](const State& s) { return norm(velocity(s)); };
+    auto speed_x = [](const State& s) { return std::abs(s[ivx]); };
+    auto speed_y = [](const State& s) { return std::abs(s[ivy]); };
+    whole = in_window(below(sol, lookback, speed, an.stick_speed, min_len));
     for (const Interval& i : whole)
       an.stick_intervals.push_back({i.begin, i.end, position(interpolate(sol, i.begin))});
-    an.stick_x = below(
-        sol, w, [](const State& s) { return std::abs(s[ivx]); }, an.stick_speed, min_len);
-    an.stick_y = below(
-        sol, w, [](const State& s) { return std::abs(s[ivy]); }, an.stick_speed, min_len);
+    an.stick_x = in_window(below(sol, lookback, speed_x, an.stick_speed, min_len));
+    an.stick_y = in_window(below(sol, lookback, speed_y, an.stick_speed, min_len));
   }
   const double per = T > 0 ? W / T : 1.0; // periods in the window (1 unless the run is short)
   an.stops_per_period = count_begins(whole, w, sol.t_begin) / per;
