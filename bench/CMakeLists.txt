@@ -11,3 +11,14 @@ add_test(NAME bench_smoke
                  -DPYTHON=${Python3_EXECUTABLE} -DPLOT=${CMAKE_CURRENT_SOURCE_DIR}/plot.py
                  -DOUT=${CMAKE_BINARY_DIR}/bench -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
 set_tests_properties(bench_smoke PROPERTIES LABELS benchmark TIMEOUT 120)
+
+# The external peer (optional): Siconos' Moreau-Jean on the circle scene beside ours, from Debian's
+# python3-siconos (built for the system Python, hence /usr/bin first). Skipped (77) without it.
+find_program(COULOMB2D_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT COULOMB2D_SYSTEM_PYTHON3)
+  set(COULOMB2D_SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
+endif()
+add_test(NAME bench_peer_siconos
+         COMMAND ${COULOMB2D_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/peer_siconos.py
+                 --json ${CMAKE_BINARY_DIR}/bench/benchmark.json --periods 10 --dt 1e-2 5e-3)
+set_tests_properties(bench_peer_siconos PROPERTIES LABELS peer SKIP_RETURN_CODE 77 TIMEOUT 300)
