@@ -276,7 +276,9 @@ Analysis analyse(const Scene& scene, const Solution& sol) {
     an.stick_x = in_window(below(sol, lookback, speed_x, an.stick_speed, min_len));
     an.stick_y = in_window(below(sol, lookback, speed_y, an.stick_speed, min_len));
   }
-  const double per = T > 0 ? W / T : 1.0; // periods in the window (1 unless the run is short)
+  // Periods in the window: exactly 1 when a whole period was recorded (W = t1 - (t1 - T) is T
+  // only to round-off), less when the run is shorter than a period.
+  const double per = T > 0 && t1 - T < sol.t_begin ? W / T : 1.0;
   an.stops_per_period = count_begins(whole, w, sol.t_begin) / per;
   an.stops_x_per_period = count_begins(an.stick_x, w, sol.t_begin) / per;
   an.stops_y_per_period = count_begins(an.stick_y, w, sol.t_begin) / per;

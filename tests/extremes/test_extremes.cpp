@@ -156,7 +156,9 @@ TEST(Extremes, HugeAlphaEndsWithAStatus) {
     EXPECT_TRUE(sol.status == Status::finished || sol.status == Status::step_budget ||
                 sol.status == Status::step_underflow)
         << c.name << " " << to_string(sol.status);
-    if (!sol.ok()) EXPECT_FALSE(sol.message.empty());
+    if (!sol.ok()) {
+      EXPECT_FALSE(sol.message.empty());
+    }
     expect_finite(sol, c.name);
   }
 }
@@ -171,11 +173,14 @@ TEST(Extremes, LargeFixedStepsNeverGiveSilentNaN) {
       s.run.dt = dt;
       s.run.periods = 20;
       const Solution sol = solve(s, {});
-      if (sol.ok())
+      if (sol.ok()) {
         expect_finite(sol, c.name);
-      else
+      } else {
         EXPECT_EQ(sol.status, Status::non_finite) << c.name;
-      if (c.method == Method::moreau) EXPECT_TRUE(sol.ok()) << c.name << " dt " << dt;
+      }
+      if (c.method == Method::moreau) {
+        EXPECT_TRUE(sol.ok()) << c.name << " dt " << dt;
+      }
     }
 }
 
