@@ -17,6 +17,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <system_error>
 
@@ -546,14 +547,38 @@ std::optional<Unsafe> unsafe_for_tomlplusplus(std::string_view s) {
 
 AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path, bool& syntax) {
   check_keys(c, t, path, "[" + path + "]", axis_keys);
-  for (const char* k : {"series", "interpolation"})
-    if (const toml::node* n = t.get(k)) {
-      c.note(dotted(path, k), n->source());
-      c.fail(dotted(path, k),
-             ": time-series forcing is not supported yet; give beta, Omega and phi, or "
-             "harmonics = [{ beta = ..., Omega = ..., phi = ... }, ...]",
-             "beta, Omega, phi or harmonics");
+  // A time series (issue 9): series = "F.csv" (relative to the scene file), interpolation =
+  // "linear" (default) or "cubic"; it stands alone on its axis.
+  const std::string series_allowed = "a CSV file name (header line, then rows t,F)";
+  const auto series = string(c, t, path, "series", series_allowed);
+  const auto how = string(c, t, path, "interpolation", "\"linear\" or \"cubic\"");
+  if (how && !series)
+    c.fail(dotted(path, "interpolation"), ": applies to a time series; give series = \"F.csv\"",
+           "only with series");
+  if (series) {
+    const std::string key = dotted(path, "series");
+    for (const char* k : {"beta", "Omega", "phi", "harmonics"})
+      if (t.get(k))
+        c.fail(key, std::string(": a time series cannot be combined with ") + k + " in [" + path +
+                        "]",
+               "series alone");
+    Series::Interpolation interp = Series::Interpolation::linear;
+    if (how && *how == "cubic") {
+      interp = Series::Interpolation::cubic;
+    } else if (how && *how != "linear") {
+      c.fail(dotted(path, "interpolation"), " = \"" + printable(*how, 64) +
+                                                "\": must be \"linear\" or \"cubic\"",
+             "linear | cubic");
     }
+    std::filesystem::path file = *series;
+    if (file.is_relative() && !c.file.empty())
+      file = std::filesystem::path(c.file).parent_path() / file;
+    try {
+      return AxisForcing({}, std::make_shared<const Series>(read_series_csv(file, interp)));
+    } catch (const std::exception& e) {
+      c.fail(key, " = \"" + printable(*series, 200) + "\": " + e.what(), series_allowed);
+    }
+  }
   const auto beta = number(c, t, path, "beta", beta_allowed);
   const auto Omega = number(c, t, path, "Omega", omega_allowed);
   const auto phi = number(c, t, path, "phi", any_finite);

@@ -94,7 +94,8 @@ TEST(InvalidCorpus, MissingFile) {
   }
 }
 
-// The parser must not depend on the file: the same text through parse_scene gives the same key.
+// The parser must not depend on reading the file itself: the same text through parse_scene, under
+// the same name (a series path is relative to the scene's folder), gives the same key.
 TEST(InvalidCorpus, ParseSceneAgrees) {
   for (const Entry& e : manifest()) {
     std::ifstream in(corpus / e.file, std::ios::binary);
@@ -102,7 +103,7 @@ TEST(InvalidCorpus, ParseSceneAgrees) {
     text << in.rdbuf();
     if (text.str().size() > c2::scene_max_file_bytes) continue; // refused by read_scene only
     try {
-      c2::parse_scene(text.str(), e.file);
+      c2::parse_scene(text.str(), corpus / e.file);
       ADD_FAILURE() << "accepted: " << e.file;
     } catch (const c2::SceneError& err) {
       EXPECT_EQ(err.key(), e.key) << e.file;

@@ -372,10 +372,29 @@ TEST(ParseScene, SyntaxErrorsGiveLineAndColumn) {
   }
 }
 
-TEST(ParseScene, SeriesIsNotSupportedYet) {
+TEST(ParseScene, SeriesFileMustExist) {
   const std::string t = "[system]\nmu_k = 0\n[forcing.y]\nseries = \"F.csv\"\n";
   EXPECT_EQ(error_key(t), "forcing.y.series");
-  EXPECT_NE(error_text(t).find("not supported yet"), std::string::npos);
+  EXPECT_NE(error_text(t).find("cannot read the series file"), std::string::npos);
+}
+
+TEST(ReadScene, SeriesRelativeToTheSceneFile) {
+  // tests/scene/data/short_series.csv: (0, 0), (10, 0.5), (20, 0), read from a scene in
+  // tests/scene/invalid/../ (the path is relative to the scene file, not the working folder).
+  const std::string dir = std::string(COULOMB2D_TEST_DATA) + "/scene/data";
+  const std::string file = dir + "/series_scene.toml";
+  {
+    std::ofstream f(file);
+    f << "[system]\nmu_k = 0.1\n[forcing.x]\nseries = \"short_series.csv\"\n"
+         "interpolation = \"cubic\"\n[run]\nduration = 20.0\n";
+  }
+  const c2::Scene s = c2::read_scene(file);
+  std::remove(file.c_str());
+  ASSERT_NE(s.forcing.x.series(), nullptr);
+  EXPECT_EQ(s.forcing.x.series()->interpolation(), c2::Series::Interpolation::cubic);
+  EXPECT_DOUBLE_EQ(s.forcing.x.value(10.0), 0.5);
+  EXPECT_TRUE(s.forcing.y.unforced());
+  EXPECT_FALSE(c2::statistics_period(s).has_value()); // a series has no period
 }
 
 TEST(ReadScene, MissingFileAndDirectory) {
