@@ -12,8 +12,10 @@ function(coulomb2d_test_folder area)
                         GTest::gtest_main ${ARGN})
   target_compile_definitions(${area}_tests PRIVATE
     COULOMB2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COULOMB2D_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}")
-  gtest_discover_tests(${area}_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit;${area}"
-                       TIMEOUT 300)
+  # Names carry the area (ctest -R '^scene\.'); a list-valued LABELS would be split by
+  # gtest_discover_tests' PROPERTIES in CMake 3.25.
+  gtest_discover_tests(${area}_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "${area}."
+                       PROPERTIES LABELS unit TIMEOUT 300)
 endfunction()
 
 coulomb2d_test_folder(solver)
