@@ -51,7 +51,7 @@ bool stop_is_reversal(Vec2 F_in, Vec2 dF_in, double mu_s) {
 
 std::optional<double> find_upcrossing(const std::function<double(double)>& g,
                                       const std::function<double(double)>& dg, double t0, double t1,
-                                      double h, std::int64_t& calls) {
+                                      double h, std::int64_t& calls, double margin) {
   if (!(t1 > t0)) return std::nullopt;
   const auto n = static_cast<std::int64_t>(std::ceil((t1 - t0) / h));
   double a = t0, ga = g(a), da = dg(a);
@@ -60,7 +60,7 @@ std::optional<double> find_upcrossing(const std::function<double(double)>& g,
     const double b = k == n ? t1 : t0 + static_cast<double>(k) * (t1 - t0) / static_cast<double>(n);
     const double gb = g(b), db = dg(b);
     calls += 2;
-    if (ga < 0.0 && gb >= 0.0) {
+    if (ga < 0.0 && gb > margin) {
       return bracketed_root(
           [&](double t) {
             ++calls;
@@ -77,7 +77,7 @@ std::optional<double> find_upcrossing(const std::function<double(double)>& g,
           a, b, da, db);
       const double gm = g(tm);
       ++calls;
-      if (gm >= 0.0)
+      if (gm > margin)
         return bracketed_root(
             [&](double t) {
               ++calls;
@@ -101,7 +101,8 @@ std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu
     return dot(f, f) - mu_s * mu_s;
   };
   const auto dg = [&](double t) { return 2.0 * dot(forcing.value(t) - q_s, forcing.rate(t)); };
-  return find_upcrossing(g, dg, t0, t1, h, calls);
+  // |F_in| must exceed mu_s beyond round-off (64 eps of mu_s^2): a touch is not a breakaway
+  return find_upcrossing(g, dg, t0, t1, h, calls, 64.0 * eps * std::max(mu_s * mu_s, 1e-300));
 }
 
 Sample Recorder::slip_sample(const Scene& scene, double t, const State& s, Vec2 direction) {
@@ -629,7 +630,7 @@ private:
           t = t_end_;
           return SlideEnd::end;
         }
-        last_direction_ = direction_of(velocity(x_stop), last_direction_);
+        // (last_direction_ stays that of the step start: v at the root is round-off)
         x = make_state(position(x_stop), {});
         t = *t_stop;
         dt_ = std::max(dt, h_out_ / 8.0);
