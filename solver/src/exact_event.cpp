@@ -2,6 +2,7 @@
 // (exact_model.hpp) and the 2-D event-driven solver solve_exact_event.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -155,10 +156,10 @@ bool Recorder::mark(EventKind kind, double t, Vec2 q) {
   if (ring_.size() == static_cast<std::size_t>(chatter_events) + 1) {
     const double oldest = ring_[next_]; // the ring holds the last chatter_events + 1 times
     if (after.t - oldest <= chatter_span) {
-      fail(Status::chattering, std::to_string(chatter_events + 1) + " events within " +
-                                   std::to_string(after.t - oldest) + " (bound " +
-                                   std::to_string(chatter_span) +
-                                   ") at t = " + std::to_string(after.t));
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%d events within %.3g (bound %.3g) at t = %.17g",
+                    chatter_events + 1, t - oldest, chatter_span, t);
+      fail(Status::chattering, buf);
       return false;
     }
   }
@@ -501,7 +502,7 @@ private:
   }
 
   bool underflow(double t, double dt) {
-    if (dt > 16.0 * eps2 * std::max(1.0, std::abs(t))) return false;
+    if (dt > 16.0 * eps2 * std::abs(t) + 1e-300) return false;
     rec_.fail(Status::step_underflow,
               "step size " + std::to_string(dt) + " at t = " + std::to_string(t));
     return true;
@@ -669,7 +670,7 @@ private:
       if (res == odeint::fail) {
         ++sol_.stats.rejected;
         dsigma = ds;
-        if (ds * sp <= 16.0 * eps2 * std::max(1.0, std::abs(t))) {
+        if (ds * sp <= 16.0 * eps2 * std::abs(t) + 1e-300) {
           rec_.fail(Status::step_underflow, "approach step underflow at t = " + std::to_string(t));
           return SlideEnd::failed;
         }
