@@ -268,8 +268,10 @@ def figures(cases, out, gnuplot):
             if key.startswith("xia/"):
                 f.add(f"{key} (all alpha, tol)", pts, style(key, "points"))
                 f.add(f"{key} front", pareto(pts), style(key, "front"))
-            else:
-                f.add(key, sorted(pts, key=lambda p: p[0]), style(key, "line"))
+            else:  # the sweep in the order of its setting (tolerance or dt), loose to tight
+                cs = sorted((c for c in sc if c["key"] == key and ok(c)),
+                            key=lambda c: -(c["setting"] or 0))
+                f.add(key, [(ms(c["cpu_per_period"]), c["error"], c["name"]) for c in cs], style(key, "line"))
         f.write(gnuplot)
         # error against alpha, with the fitted rate
         f = Figure(out, f"error_vs_alpha_{s}", f"Xia's model against the exact model, scene {s}",

@@ -19,7 +19,7 @@
 // Flags of our own (the rest goes to Google Benchmark):
 //   --grid=full|smoke      the full grid (default) or a thin one that runs in seconds
 // Defaults injected before the user's flags (which override them):
-//   full:  --benchmark_repetitions=3 --benchmark_min_time=0.05 --benchmark_report_aggregates_only
+//   full:  --benchmark_repetitions=2 --benchmark_min_time=0.05 --benchmark_report_aggregates_only
 //   smoke: --benchmark_repetitions=2 --benchmark_min_time=0.001 --benchmark_report_aggregates_only
 #include <algorithm>
 #include <cmath>
@@ -308,7 +308,10 @@ Grid full_grid() {
   Grid g;
   for (int e = 1; e <= 8; ++e) g.alphas.push_back(std::pow(10.0, e));
   for (int e = 3; e <= 12; ++e) g.rtols_dopri5.push_back(std::pow(10.0, -e));
-  g.rtols_rosenbrock = g.rtols_dopri5;
+  // rosenbrock4 needs ~3x the steps per decade of rtol (measured): beyond 1e-8 it exhausts the
+  // budget of 1e5 steps per period at every alpha on the circle (first full run), so the grid
+  // stops there.
+  for (int e = 3; e <= 8; ++e) g.rtols_rosenbrock.push_back(std::pow(10.0, -e));
   g.dts_rk4 = {1e-1, 1e-2, 1e-3, 1e-4};
   for (int e = 4; e <= 12; ++e) g.rtols_event.push_back(std::pow(10.0, -e));
   for (int e = 2; e <= 5; ++e)
@@ -432,7 +435,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  owned.emplace_back(smoke ? "--benchmark_repetitions=2" : "--benchmark_repetitions=3");
+  owned.emplace_back("--benchmark_repetitions=2");
   owned.emplace_back(smoke ? "--benchmark_min_time=0.001" : "--benchmark_min_time=0.05");
   owned.emplace_back("--benchmark_report_aggregates_only=true");
   for (auto& s : owned) args.push_back(s.data());
