@@ -123,7 +123,11 @@ Sample Recorder::stick_sample(const Scene& scene, double t, Vec2 q) {
   Sample out;
   out.t = t;
   out.state = make_state(q, {});
-  out.friction = scene.forcing.value(t) - q;
+  // Static friction balances F_in up to mu_s. At a breakaway |F_in| = mu_s; a start from rest
+  // with |F_in| > mu_s (no stick at all) records the static limit mu_s along F_in.
+  const Vec2 F_in = scene.forcing.value(t) - q;
+  const double m = norm(F_in);
+  out.friction = m > scene.system.mu_s ? F_in * (scene.system.mu_s / m) : F_in;
   out.accel = {};
   out.theta = norm(out.friction) > 0.0 ? std::atan2(out.friction.y, out.friction.x)
                                        : std::numeric_limits<double>::quiet_NaN();
