@@ -1,21 +1,43 @@
-// `coulomb2d reproduce FIGURE`: runs one paper reproduction (reproductions/).
+// `coulomb2d reproduce FIGURE [--out DIR] [--full]`: runs one paper reproduction (reproductions/),
+// the same entry point as the figure's own executable.
+#include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
+#include "figures.hpp"
 
 namespace coulomb2d::app {
 
 void add_reproduce_command(CLI::App& app, int& exit_code) {
   auto figure = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  auto full = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("reproduce", "Reproduce one figure of the paper");
-  cmd->add_option("figure", *figure, "fig3 | fig4 | fig5 | fig6 | fig7 | fig8 | denhartog")
-      ->required();
-  cmd->add_option("--out", *out, "Output folder");
-  cmd->callback([&exit_code, figure] {
-    std::cerr << "error: reproduce " << *figure
-              << ": the reproductions are not built yet (issue 5)\n";
-    exit_code = 2;
+  cmd->add_option("figure", *figure, repro::figure_names())->required();
+  cmd->add_option("--out", *out, "Output folder (default: <build>/reproductions/<figure>)");
+  cmd->add_flag("--full", *full, "The full convergence study (alpha up to 1e7; minutes)");
+  cmd->footer("Exit codes: 0 every check passed, 1 a check failed, 2 bad input, 3 an error.");
+  cmd->callback([&exit_code, figure, out, full] {
+    const repro::FigureEntry f = repro::find_figure(*figure);
+    if (!f) {
+      std::cerr << "error: reproduce " << *figure
+                << ": unknown figure; allowed: " << repro::figure_names() << '\n';
+      exit_code = 2;
+      return;
+    }
+    repro::ReproOptions o;
+    // Default: <build>/reproductions/<figure>, the build folder being the parent of bin/.
+    std::error_code ec;
+    const auto exe = std::filesystem::canonical("/proc/self/exe", ec);
+    const auto build = ec ? std::filesystem::current_path() : exe.parent_path().parent_path();
+    o.out = out->empty() ? build / "reproductions" / *figure : std::filesystem::path(*out);
+    o.full = *full;
+    try {
+      exit_code = f(o);
+    } catch (const std::exception& e) {
+      std::cerr << "error: reproduce " << *figure << ": " << e.what() << '\n';
+      exit_code = 3;
+    }
   });
 }
 

@@ -23,6 +23,8 @@ set(repro_figures fig3 fig4 fig5 fig6 fig7 fig8 denhartog)
 foreach(fig IN LISTS repro_figures)
   add_executable(${fig} ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp ${repro_shim})
   target_link_libraries(${fig} PRIVATE coulomb2d_repro coulomb2d_warnings)
+  # In bin/: <build>/reproductions/<figure> is the figure's output folder.
+  set_target_properties(${fig} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   target_compile_definitions(${fig} PRIVATE COULOMB2D_FIGURE="${fig}"
                              COULOMB2D_DEFAULT_OUT="${CMAKE_BINARY_DIR}/reproductions/${fig}")
   add_test(NAME reproduction_${fig}
@@ -32,7 +34,7 @@ foreach(fig IN LISTS repro_figures)
     # The full convergence study (alpha up to 1e7, finer dt and rtol): minutes, not seconds.
     add_test(NAME reproduction_${fig}_full
              COMMAND ${fig} --full --out ${CMAKE_BINARY_DIR}/reproductions/${fig}-full)
-    set_tests_properties(reproduction_${fig}_full PROPERTIES LABELS "slow;reproduction-full"
+    set_tests_properties(reproduction_${fig}_full PROPERTIES LABELS "slow;full-study"
                          TIMEOUT 1800)
   endif()
 endforeach()

@@ -418,6 +418,7 @@ json step_sweep(const Scene& base, const Run& ref, Method method, const std::str
   for (double v : values) {
     Scene s = base;
     s.run.method = method;
+    s.run.max_steps = 400'000;
     if (param == "dt")
       s.run.dt = v;
     else

@@ -28,6 +28,8 @@ StopCounts stop_counts(const Run& r) {
   c.y_cycles = cycles(r.scene.forcing.y);
   c.per_x_cycle = c.whole / c.x_cycles;
   c.per_y_cycle = c.whole / c.y_cycles;
+  c.x_per_x_cycle = c.x / c.x_cycles;
+  c.y_per_y_cycle = c.y / c.y_cycles;
   return c;
 }
 
@@ -39,7 +41,9 @@ json stop_json(const StopCounts& c) {
           {"x_cycles_in_period", n(c.x_cycles)},
           {"y_cycles_in_period", n(c.y_cycles)},
           {"whole_mass_per_x_cycle", n(c.per_x_cycle)},
-          {"whole_mass_per_y_cycle", n(c.per_y_cycle)}};
+          {"whole_mass_per_y_cycle", n(c.per_y_cycle)},
+          {"x_component_per_x_cycle", n(c.x_per_x_cycle)},
+          {"y_component_per_y_cycle", n(c.y_per_y_cycle)}};
 }
 
 SceneRuns run_all(Results& res, const std::string& name, const std::string& file, double alpha) {
