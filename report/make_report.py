@@ -858,7 +858,8 @@ class Report:
         # group by scene
         groups: dict[str, list] = {}
         for i, b in chosen:
-            name = str(b.get("name", ""))
+            # run_name: the case without an aggregate suffix such as "_min"
+            name = str(b.get("run_name", b.get("name", "")))
             m = re.search(r"(?:^|/)scene:([^/]+)", name)
             groups.setdefault(m.group(1) if m else "", []).append((i, b))
         d.heading(3, "Measurements", anchor="bench-measurements", toc=False)
