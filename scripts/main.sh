@@ -1,19 +1,16 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, run every reproduction, write the report.
+# The main job: install what is missing, build, run every reproduction (and the benchmark smoke
+# grid, whose diagrams the report shows), write the report into report/generated/.
+# The reproductions' own outputs (figures, results.json) land in build/reproductions/<figure>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh
-out=out
-mkdir -p "$out"
-if [ -x build/bin/reproduce_all ] || ls build/reproductions/fig* >/dev/null 2>&1; then
-  ctest --test-dir build -L reproduction --output-on-failure -j2 || echo "some reproduction checks failed: see the report"
-  [ -f report/make_report.py ] && python3 report/make_report.py --build build --out report/generated
-else
-  # Until the reproductions exist: run the example scenes.
-  for s in examples/*.toml; do
-    name=$(basename "$s" .toml)
-    rm -rf "$out/$name"
-    build/bin/coulomb2d run "$s" --out "$out/$name"
-  done
+status=0
+ctest --test-dir build -L 'reproduction|benchmark' --output-on-failure -j2 || status=$?
+python3 report/make_report.py --build build --out report/generated
+echo "report: report/generated/index.html (Markdown twin: report/generated/README.md)"
+if [ "$status" -ne 0 ]; then
+  echo "some reproduction checks failed: the report lists them" >&2
 fi
+exit "$status"
