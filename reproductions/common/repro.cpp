@@ -492,7 +492,8 @@ json convergence_figures(Results& res, const std::string& stem, const json& c) {
     return ord.contains(key) && ord[key].is_number() ? fmt(ord[key].get<double>(), 3) : "nan";
   };
   std::ostringstream gp;
-  gp << "set multiplot layout 2,2 title 'Convergence study, " << stem << "'\n"
+  gp << "set multiplot layout 2,2 title 'Convergence study: " << stem.substr(0, stem.find('_'))
+     << "' noenhanced\n"
      << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\n"
      << "set key bottom left font ',8'\n"
      << "set title 'Xia vs exact as {/Symbol a} grows'\nset xlabel '{/Symbol a}'\n"
@@ -587,8 +588,11 @@ void convergence_study(Results& res, const std::string& fig, const Scene& scene,
   const std::vector<double> mdts = full ? std::vector<double>{1e-2, 5e-3, 2.5e-3, 1.25e-3, 6.25e-4}
                                         : std::vector<double>{1e-2, 5e-3, 2.5e-3};
   c["dt_moreau"] = step_sweep(es_, re, Method::moreau, "dt", mdts);
-  const std::vector<double> ertols =
-      full ? std::vector<double>{1e-4, 1e-6, 1e-8, 1e-10} : std::vector<double>{1e-5, 1e-7, 1e-9};
+  // The event solver at loose rtol (1e-5, 1e-7) took millions of steps on Figs. 6-8 (reported
+  // to the solver's author): the default sweep stays at rtol <= 1e-9; every sweep run has a
+  // step budget, so a pathological point becomes a NaN, not a hang.
+  const std::vector<double> ertols = full ? std::vector<double>{1e-6, 1e-8, 1e-9, 1e-10, 1e-11}
+                                          : std::vector<double>{1e-9, 1e-10, 1e-11};
   if (re.sol.solver.find("analytic") == std::string::npos)
     c["rtol_event"] = step_sweep(es_, re, Method::event, "rtol", ertols);
   else
