@@ -63,10 +63,11 @@ int reproduce_fig8(const ReproOptions& options) {
                   "Xia's model (per-component weight) at alpha 1e3: max|x| " +
                       fmt(S.xia.an.max_abs_x) + " against exact " + fmt(E.an.max_abs_x) +
                       ", relative error " + fmt(ex, 3) +
-                      " (1e4 in the alpha sweep: no better). Where one velocity component "
+                      " (the alpha sweep: no better at 1e4; the full study shows a plateau at "
+                      "~6.5% up to alpha 1e6 and a drop only at 1e7). Where one velocity component "
                       "passes zero while the other slides, sech(alpha v_i) = 1 switches that "
                       "component to the static branch; with mu_s > mu_k this partial stick is "
-                      "spurious and does not shrink with alpha. Stops " +
+                      "spurious and lands the run on another stick-slip pattern. Stops " +
                       fmt(cx.whole) + " against the exact " + fmt(ce.whole) + ".");
   res.check_at_most("fig8_xia_isotropic_amplitude_error", ei, 1e-3, Kind::quantitative,
                     "the isotropic weight sech(alpha |v|) converges: relative error " + fmt(ei, 3) +
