@@ -2,16 +2,9 @@
 # The figures live in the library coulomb2d_repro (also linked by `coulomb2d reproduce`); each
 # executable is common/main.cpp compiled with its figure's name.
 file(GLOB repro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fig*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/denhartog.cpp ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
-list(REMOVE_ITEM repro_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/common/moreau_shim.cpp)
-# Until the exact solver's Moreau-Jean file lands, a shim returns a failed Solution so that the
-# rest links (the studies then show NaN errors for moreau). It disappears with the real file.
-file(GLOB moreau_sources ${PROJECT_SOURCE_DIR}/solver/src/*moreau*.cpp)
-set(repro_shim)
-if(NOT moreau_sources)
-  set(repro_shim ${CMAKE_CURRENT_SOURCE_DIR}/common/moreau_shim.cpp)
-endif()
+     ${CMAKE_CURRENT_SOURCE_DIR}/denhartog.cpp ${CMAKE_CURRENT_SOURCE_DIR}/beyond_timeseries.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+list(REMOVE_ITEM repro_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
 add_library(coulomb2d_repro STATIC ${repro_sources})
 target_include_directories(coulomb2d_repro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(coulomb2d_repro PUBLIC coulomb2d::solver coulomb2d::reference
@@ -19,9 +12,9 @@ target_link_libraries(coulomb2d_repro PUBLIC coulomb2d::solver coulomb2d::refere
 target_compile_definitions(coulomb2d_repro PRIVATE
   COULOMB2D_REPRO_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 
-set(repro_figures fig3 fig4 fig5 fig6 fig7 fig8 denhartog)
+set(repro_figures fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries)
 foreach(fig IN LISTS repro_figures)
-  add_executable(${fig} ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp ${repro_shim})
+  add_executable(${fig} ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
   target_link_libraries(${fig} PRIVATE coulomb2d_repro coulomb2d_warnings)
   # In bin/: <build>/reproductions/<figure> is the figure's output folder.
   set_target_properties(${fig} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -30,7 +23,7 @@ foreach(fig IN LISTS repro_figures)
   add_test(NAME reproduction_${fig}
            COMMAND ${fig} --out ${CMAKE_BINARY_DIR}/reproductions/${fig})
   set_tests_properties(reproduction_${fig} PROPERTIES LABELS "reproduction" TIMEOUT 120)
-  if(NOT fig STREQUAL "fig3")
+  if(NOT fig STREQUAL "fig3" AND NOT fig STREQUAL "beyond_timeseries")
     # The full convergence study (alpha up to 1e7, finer dt and rtol): minutes, not seconds.
     add_test(NAME reproduction_${fig}_full
              COMMAND ${fig} --full --out ${CMAKE_BINARY_DIR}/reproductions/${fig}-full)

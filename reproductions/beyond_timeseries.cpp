@@ -19,13 +19,14 @@ namespace {
 
 // The harmonic terms the series were sampled from (beyond_timeseries_terms.json).
 Forcing generating_sum(const ReproOptions& options) {
-  std::ifstream in(options.scenes_dir / "beyond_timeseries_terms.json");
+  const fs::path dir = options.scenes_dir.empty() ? default_scenes_dir() : options.scenes_dir;
+  std::ifstream in(dir / "beyond_timeseries_terms.json");
   const json j = json::parse(in);
   auto axis = [&](const char* a) {
     std::vector<Harmonic> h;
     for (const json& t : j.at(a))
-      h.push_back({t.at("beta").get<double>(), t.at("Omega").get<double>(),
-                   t.at("phi").get<double>()});
+      h.push_back(
+          {t.at("beta").get<double>(), t.at("Omega").get<double>(), t.at("phi").get<double>()});
     return AxisForcing(std::move(h));
   };
   return {axis("x"), axis("y")};
@@ -65,7 +66,8 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
               "the harmonic sum the series was sampled from, and Xia's model against the exact "
               "one as alpha grows.",
               options);
-  res.assumption("signal", "24 cosines per axis, Omega uniform in [0.1, 0.6], RMS 0.35, seed 20261213",
+  res.assumption("signal",
+                 "24 cosines per axis, Omega uniform in [0.1, 0.6], RMS 0.35, seed 20261213",
                  "Band-limited below the natural frequency 1, strong enough for stick-slip "
                  "(peaks ~1 > mu_s).",
                  "A different seed changes the orbit but none of the checks' reasoning.");
@@ -84,9 +86,9 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
     res.check_true("beyond_" + r->label + "_finished", r->sol.ok(), Kind::quantitative,
                    std::string(to_string(r->sol.status)) + " " + r->sol.message);
   }
-  res.check_true("beyond_exact_solver_is_event_2d", exact.sol.solver == "exact/event-2d",
-                 Kind::quantitative,
-                 "a time series never takes the harmonic-only 1-D closed form: " + exact.sol.solver);
+  res.check_true(
+      "beyond_exact_solver_is_event_2d", exact.sol.solver == "exact/event-2d", Kind::quantitative,
+      "a time series never takes the harmonic-only 1-D closed form: " + exact.sol.solver);
 
   // The exact friction law holds on the recorded window.
   const Locus le = friction_locus(exact);
@@ -98,8 +100,8 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
   // output): to 1e-9 relative, as for the periodic figures.
   const EnergyBalance eb =
       energy_balance(exact.scene, exact.sol, exact.sol.t_begin, exact.sol.t_end);
-  res.check_at_most("beyond_exact_energy_balance_relative", eb.relative(), 1e-9,
-                    Kind::quantitative, "work of F = dKE + dPE + viscous + mu_k * sliding distance");
+  res.check_at_most("beyond_exact_energy_balance_relative", eb.relative(), 1e-9, Kind::quantitative,
+                    "work of F = dKE + dPE + viscous + mu_k * sliding distance");
 
   // The series against the sum it was sampled from. Spline error (5/384) h^4 max|F''''| ~ 1e-9
   // inside, O(h^2) ~ 1e-4 near t = 0 (natural end condition); linear h^2/8 max|F''| ~ 1e-4
@@ -110,9 +112,8 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
   harmonic.forcing = generating_sum(options);
   const Run truth = run("exact-harmonic-sum", harmonic, 4.0);
   const Run linear =
-      run("exact-linear", with_interpolation(with_model(base, Model::exact),
-                                             Series::Interpolation::linear),
-          4.0);
+      run("exact-linear",
+          with_interpolation(with_model(base, Model::exact), Series::Interpolation::linear), 4.0);
   const double d_cubic = max_position_distance(exact, truth),
                d_linear = max_position_distance(linear, truth);
   res.check_at_most("beyond_cubic_series_vs_harmonic_sum", d_cubic, d_linear / 30.0,
@@ -131,8 +132,11 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
     const double es = std::abs(r.an.stick_fraction - exact.an.stick_fraction);
     amp_err.push_back(ea);
     stick_err.push_back(es);
-    sweep.push_back({{"alpha", a}, {"amplitude_error", ea}, {"stick_fraction_error", es},
-                     {"status", std::string(to_string(r.sol.status))}, {"steps", r.sol.stats.steps}});
+    sweep.push_back({{"alpha", a},
+                     {"amplitude_error", ea},
+                     {"stick_fraction_error", es},
+                     {"status", std::string(to_string(r.sol.status))},
+                     {"steps", r.sol.stats.steps}});
   }
   res.convergence()["alpha"] = sweep;
   res.check_at_most("beyond_xia_amplitude_error_decreases_1e2_to_1e5", amp_err.back(),

@@ -15,11 +15,12 @@ FigureEntry find_figure(std::string_view name) {
   if (name == "fig7") return reproduce_fig7;
   if (name == "fig8") return reproduce_fig8;
   if (name == "denhartog") return reproduce_denhartog;
+  if (name == "beyond_timeseries") return reproduce_beyond_timeseries;
   return nullptr;
 }
 
 const char* figure_names() {
-  return "fig3 | fig4 | fig5 | fig6 | fig7 | fig8 | denhartog";
+  return "fig3 | fig4 | fig5 | fig6 | fig7 | fig8 | denhartog | beyond_timeseries";
 }
 
 int figure_main(std::string_view figure, int argc, char** argv, const char* default_out) {

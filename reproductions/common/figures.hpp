@@ -14,9 +14,11 @@ int reproduce_fig6(const ReproOptions&);
 int reproduce_fig7(const ReproOptions&);
 int reproduce_fig8(const ReproOptions&);
 int reproduce_denhartog(const ReproOptions&);
+int reproduce_beyond_timeseries(const ReproOptions&); ///< issue 9: not a figure of the paper
 
 using FigureEntry = int (*)(const ReproOptions&);
-/// The entry point of a figure by name ("fig3" ... "fig8", "denhartog"); nullptr when unknown.
+/// The entry point of a figure by name ("fig3" ... "fig8", "denhartog", "beyond_timeseries");
+/// nullptr when unknown.
 FigureEntry find_figure(std::string_view name);
 /// "fig3 | fig4 | ... | denhartog"
 const char* figure_names();
