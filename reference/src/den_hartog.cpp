@@ -13,11 +13,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-double wrap_2pi(double a) {
-  double w = std::fmod(a, 2.0 * pi);
-  if (w < 0.0) w += 2.0 * pi;
-  return w >= 2.0 * pi ? 0.0 : w;
-}
 } // namespace
 
 std::string_view to_string(DenHartogFailure f) {

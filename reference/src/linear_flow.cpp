@@ -10,6 +10,13 @@
 
 namespace coulomb2d::reference {
 
+double wrap_2pi(double a) {
+  constexpr double two_pi = 2.0 * 3.14159265358979323846;
+  double w = std::fmod(a, two_pi);
+  if (w < 0.0) w += two_pi;
+  return w >= two_pi ? 0.0 : w;
+}
+
 Mat2 transition_matrix(double xi, double tau) {
   // Phi = e^{-zeta tau} [[c + zeta s, s], [-s, c - zeta s]], with (d = zeta^2 - 1):
   //   d < 0: c = cos(w tau), s = sin(w tau)/w, w = sqrt(-d);

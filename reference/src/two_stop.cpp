@@ -18,12 +18,6 @@ namespace {
 constexpr double pi = std::numbers::pi;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-double wrap_2pi(double a) {
-  double w = std::fmod(a, 2.0 * pi);
-  if (w < 0.0) w += 2.0 * pi;
-  return w >= 2.0 * pi ? 0.0 : w;
-}
-
 Slide forward_slide(const OscillatorParameters& p, double Z, double theta_b) {
   return Slide(p.beta, p.Omega, p.xi, p.mu_k, 1.0, theta_b, {-Z, 0.0});
 }

@@ -14,28 +14,11 @@
 #include <limits>
 #include <vector>
 
-#include <boost/math/tools/toms748_solve.hpp>
-
 #include "coulomb2d/exact_model.hpp"
 
 namespace coulomb2d {
 
 namespace {
-
-constexpr double eps = std::numeric_limits<double>::epsilon();
-
-struct TimeTolerance {
-  bool operator()(double a, double b) const {
-    return std::abs(b - a) <= 1e-14 + 4.0 * eps * std::max(std::abs(a), std::abs(b));
-  }
-};
-
-template <class F> double root_in(F&& f, double a, double b, double fa, double fb) {
-  if (fa == 0.0) return a;
-  if (fb == 0.0) return b;
-  std::uintmax_t it = 200;
-  return boost::math::tools::toms748_solve(f, a, b, fa, fb, TimeTolerance{}, it).second;
-}
 
 /// One harmonic term of G(t) and its particular solution of z'' + xi z' + z = beta cos(W t + p).
 struct Term {
@@ -57,7 +40,7 @@ public:
         }
         Term term{h.beta * w, h.Omega, h.phi, false, {}};
         const std::complex<double> den(1.0 - h.Omega * h.Omega, xi_ * h.Omega);
-        if (xi_ == 0.0 && std::abs(h.Omega - 1.0) <= 4.0 * eps)
+        if (xi_ == 0.0 && std::abs(h.Omega - 1.0) <= 4.0 * std::numeric_limits<double>::epsilon())
           term.secular = true;
         else
           term.H = std::polar(term.beta, h.phi) / den;
@@ -233,14 +216,14 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
       const double b = std::min(t + k * h, t_end);
       const double ub = s * dz_at(b), cb = s * acc_at(b);
       if (ub <= 0.0) { // (ua = 0 only at a start from rest, where s z'' >= 0: degenerate)
-        t_root = ua > 0.0 ? root_in(dz_at, a, b, s * ua, s * ub) : a;
+        t_root = ua > 0.0 ? exact::bracketed_root(dz_at, a, b, s * ua, s * ub) : a;
         break;
       }
       if (ua > 0.0 && ca < 0.0 && cb > 0.0) { // a local minimum of s z' in (a, b)
-        const double tm = root_in(acc_at, a, b, s * ca, s * cb);
+        const double tm = exact::bracketed_root(acc_at, a, b, s * ca, s * cb);
         const double um = s * dz_at(tm);
         if (um <= 0.0) {
-          t_root = root_in(dz_at, a, tm, s * ua, s * um);
+          t_root = exact::bracketed_root(dz_at, a, tm, s * ua, s * um);
           break;
         }
       }

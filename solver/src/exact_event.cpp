@@ -25,9 +25,10 @@ struct TimeTolerance {
   }
 };
 
-// The root of f in [a, b] with f(a) < 0 < f(b) or f(a) > 0 > f(b): the midpoint of the final
-// bracket of TOMS 748.
-template <class F> double bracketed_root(F&& f, double a, double b, double fa, double fb) {
+} // namespace
+
+double bracketed_root(const std::function<double(double)>& f, double a, double b, double fa,
+                      double fb) {
   if (fa == 0.0) return a;
   if (fb == 0.0) return b;
   std::uintmax_t iterations = 200;
@@ -35,7 +36,6 @@ template <class F> double bracketed_root(F&& f, double a, double b, double fa, d
   // The side with the sign of f(b): the root is reached, never left behind.
   return r.second;
 }
-} // namespace
 
 double output_step(const Scene& scene) {
   double T = 2.0 * std::numbers::pi; // the natural period

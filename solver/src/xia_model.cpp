@@ -7,11 +7,6 @@
 
 namespace coulomb2d {
 
-Vec2 input_force(const System& sys, Vec2 F, Vec2 q, Vec2 v) {
-  // Eq. (23): F_in = beta cos(Omega t + phi) - xi v - x, per axis.
-  return {F.x - sys.xi_x * v.x - q.x, F.y - sys.xi_y * v.y - q.y};
-}
-
 double friction_direction_angle_as_printed(double a, double b) {
   // Eqs. (6)/(13) verbatim. The printed first branch needs b != 0; we let it cover b == 0 too
   // (a >= 0, b = 0 gives 0), otherwise the printed cases leave (a >= 0, b = 0) undefined.

@@ -9,16 +9,19 @@
 #include <optional>
 #include <vector>
 
+#include "coulomb2d/input_force.hpp"
 #include "coulomb2d/scene.hpp"
 #include "coulomb2d/solution.hpp"
 #include "coulomb2d/solve.hpp"
 
 namespace coulomb2d::exact {
 
-/// Eq. (23): F_in = F(t) - xi v - q, per axis.
-inline Vec2 input_force(const System& s, Vec2 F, Vec2 q, Vec2 v) {
-  return {F.x - s.xi_x * v.x - q.x, F.y - s.xi_y * v.y - q.y};
-}
+using coulomb2d::input_force; // Eq. (23), input_force.hpp
+
+/// The root of f in [a, b] from a bracket f(a) f(b) <= 0 by TOMS 748, to 1e-14 + 4 ulp in time:
+/// the end of the final bracket on the side of b (the root is reached, never left behind).
+double bracketed_root(const std::function<double(double)>& f, double a, double b, double fa,
+                      double fb);
 
 /// The spacing of the output grid: 1/64 of the shortest of the forcing periods and of the
 /// natural period 2 pi. It keeps the quintic Hermite dense output (trajectory.hpp) at ~1e-11.

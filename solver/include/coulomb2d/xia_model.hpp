@@ -3,12 +3,10 @@
 // named where the paper is ambiguous. Each piece is a free function, tested on its own.
 #include <optional>
 
+#include "coulomb2d/input_force.hpp"
 #include "coulomb2d/scene.hpp"
 
 namespace coulomb2d {
-
-/// Eq. (23): F_in = beta(t) - xi v - x, per axis (at rest: beta(t) - x).
-Vec2 input_force(const System&, Vec2 forcing, Vec2 position, Vec2 velocity);
 
 /// Eqs. (6) and (13) exactly as printed: atan(b/a) for a >= 0, pi - atan(b/a) for a < 0 and
 /// b >= 0, pi + atan(b/a) for a < 0 and b < 0. Erratum (PHYSICS.md item 1): the middle branch is

@@ -12,6 +12,9 @@
 
 namespace coulomb2d::reference {
 
+/// An angle wrapped into [0, 2 pi).
+double wrap_2pi(double angle);
+
 /// A 2x2 matrix, row major: {m00, m01, m10, m11}.
 using Mat2 = std::array<double, 4>;
 /// The state (x, x') of the 1-D oscillator.
