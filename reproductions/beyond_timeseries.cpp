@@ -100,7 +100,8 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
   // output): to 1e-9 relative, as for the periodic figures.
   const EnergyBalance eb =
       energy_balance(exact.scene, exact.sol, exact.sol.t_begin, exact.sol.t_end);
-  res.check_at_most("beyond_exact_energy_balance_relative", eb.relative(), 1e-9, Kind::quantitative,
+  res.check_at_most("beyond_exact_energy_balance_relative", std::abs(eb.relative()), 1e-9,
+                    Kind::quantitative,
                     "work of F = dKE + dPE + viscous + mu_k * sliding distance");
 
   // The series against the sum it was sampled from. Spline error (5/384) h^4 max|F''''| ~ 1e-9
@@ -152,7 +153,7 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
   res.claim("Time-series forcing is handled", "'or even time series' (Section 1)",
             "exact and Xia's models run the CSV series on both axes; the exact run meets the "
             "harmonic sum it was sampled from to " +
-                fmt(d_cubic, 3) + " and the energy balance to " + fmt(eb.relative(), 3) +
+                fmt(d_cubic, 3) + " and the energy balance to " + fmt(std::abs(eb.relative()), 3) +
                 "; stops in the last 100 time units: exact " + fmt(ce.whole) + ", Xia " +
                 fmt(cx.whole),
             d_cubic <= d_linear / 30.0 && exact.sol.ok() ? "reproduced" : "not reproduced",

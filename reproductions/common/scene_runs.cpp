@@ -1,6 +1,10 @@
 // Scene runs with every model, stop counts and the standard panels (scene_runs.hpp).
 #include "scene_runs.hpp"
 
+#include "coulomb2d/energy.hpp"
+#include "coulomb2d/input_force.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -82,6 +86,56 @@ void check_runs_finished(Results& res, const std::string& prefix, const SceneRun
                    "periodic residual |state(t_end) - state(t_end - T)| = " +
                        fmt(r->an.steady_residual) + " <= 1e-6 (1 + extent + max speed)");
   }
+  check_invariants(res, prefix, s);
+}
+
+void check_invariants(Results& res, const std::string& prefix, const SceneRuns& s) {
+  // Energy balance over each recorded period (issue 8), with the friction power from the law
+  // at the interpolated state (energy.hpp), so it tests the trajectory, not an identity.
+  // Exact model: 1e-9 relative (closed-form or rtol-1e-12 slides, events to ~1e-13). Xia's models
+  // at rtol 1e-8: the balance is as good as the integration, a few 1e-8 per period; we require
+  // 1e-6 (margin for the ~1e3 steps of a period). The literal reading runs rk4 across its
+  // discontinuity: reported, not checked.
+  for (const Run* r : {&s.exact, &s.xia, &s.iso, &s.literal}) {
+    if (!r->sol.ok() || !r->an.period) continue;
+    const double T = *r->an.period;
+    double worst = 0.0;
+    int periods = 0;
+    for (double t1 = r->sol.t_end; t1 - T >= r->sol.t_begin - 1e-9 * T; t1 -= T, ++periods)
+      worst = std::max(worst, std::abs(energy_balance(r->scene, r->sol, t1 - T, t1).relative()));
+    if (periods == 0) worst = std::nan(""); // fails the check below: no period was recorded
+    const std::string name = prefix + "_" + r->label + "_energy_balance_per_period";
+    if (r == &s.literal) {
+      res.note(name + " " + fmt(worst, 3) + " over " + std::to_string(periods) +
+               " periods (rk4 across the sign law: not checked)");
+      res.extra()["energy_balance_literal"] = worst;
+    } else {
+      res.check_at_most(name, worst, r == &s.exact ? 1e-9 : 1e-6, Kind::quantitative,
+                        "max over the recorded periods of |work - dE - dissipation| / scale");
+    }
+  }
+  // The exact friction law on every sample: |F_mu| <= mu_s, = mu_k while sliding, and no stick
+  // while |F_in| > mu_s (checked at the samples inside every stick interval).
+  const Run& e = s.exact;
+  const double mu_s = e.scene.system.mu_s, mu_k = e.scene.system.mu_k;
+  double over = 0.0, slide_dev = 0.0, stuck_excess = 0.0;
+  for (const Sample& x : e.sol.samples) {
+    const double F = norm(x.friction);
+    over = std::max(over, F - mu_s);
+    if (x.mode == Mode::slip && norm(velocity(x.state)) > 0.0)
+      slide_dev = std::max(slide_dev, std::abs(F - mu_k));
+    if (x.mode == Mode::stick) {
+      const Vec2 F_in = input_force(e.scene.system, e.scene.forcing.value(x.t), position(x.state),
+                                    velocity(x.state));
+      stuck_excess = std::max(stuck_excess, norm(F_in) - mu_s);
+    }
+  }
+  res.check_at_most(prefix + "_exact_friction_at_most_mu_s", over, 1e-12 * mu_s, Kind::quantitative,
+                    "max(|F_mu| - mu_s) over all samples");
+  res.check_at_most(prefix + "_exact_friction_mu_k_sliding", slide_dev, 1e-12, Kind::quantitative,
+                    "max ||F_mu| - mu_k| over sliding samples");
+  res.check_at_most(prefix + "_exact_no_stick_beyond_mu_s", stuck_excess, 1e-12 * mu_s,
+                    Kind::quantitative, "max(|F_in| - mu_s) over stuck samples");
 }
 
 json reading_comparison(const SceneRuns& s) {

@@ -37,7 +37,11 @@ void scene_panels(Results&, const SceneRuns&, const std::string& stem, const std
 /// What the reading choices change for this scene (orbit, stops, stick fraction, amplitudes).
 json reading_comparison(const SceneRuns&);
 
-/// Standard checks every figure makes on its runs: all runs finished, steady.
+/// The invariants of every run (issue 8): energy balance per recorded period (all models; 1e-9
+/// for the exact one), and the exact friction law (|F_mu| <= mu_s, = mu_k sliding, no stick
+/// while |F_in| > mu_s). Called by check_runs_finished.
+void check_invariants(Results&, const std::string& prefix, const SceneRuns&);
+/// Standard checks every figure makes on its runs: all runs finished, steady, the invariants.
 void check_runs_finished(Results&, const std::string& prefix, const SceneRuns&);
 
 } // namespace coulomb2d::repro

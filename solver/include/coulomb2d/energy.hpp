@@ -23,6 +23,7 @@ struct EnergyBalance {
   double residual = 0.0;
   /// |work| + |delta_kinetic| + |delta_potential| + viscous + |friction|: the residual's scale
   double scale = 0.0;
+  /// residual / scale, signed: compare its absolute value with a tolerance.
   double relative() const { return scale > 0.0 ? residual / scale : 0.0; }
 };
 
