@@ -169,9 +169,11 @@ int main(int argc, char** argv) {
                              ? std::abs(o.an.max_abs_x - ref.an.max_abs_x) / scale
                              : std::nan("");
       // ok: relative error of the steady amplitude max|x| <= 1e-3 against the exact event
-      // solver (or the exact solver itself); inaccurate: finished but farther; failed: a status.
+      // solver (or the exact solver itself); inaccurate: finished but farther; unverified:
+      // finished, but the exact reference did not (its own row says why); failed: a status.
       std::string verdict = !o.sol.ok()               ? "failed"
                             : c.name == "exact/event" ? "ok"
+                            : !ref.sol.ok()           ? "unverified"
                             : err <= 1e-3 || (ref.an.max_abs_x == 0 && o.an.max_abs_x == 0)
                                 ? "ok"
                                 : "inaccurate";
