@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# The test command: install what is missing, build, run every test that CI runs.
+# The test command: install what is missing, build, run every test that CI runs, then the unit
+# tests again under AddressSanitizer + UndefinedBehaviorSanitizer (CMakePresets.json "asan").
 # Labels left out here (run them by hand): slow, stress, fuzz, browser, peer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh
 ctest --test-dir build --output-on-failure -j2 -LE 'slow|stress|fuzz|browser|peer'
+cmake --preset asan >/dev/null
+cmake --build --preset asan --target solver_tests scene_tests exact_tests reference_tests \
+  extremes_tests forcing_tests agreement_tests
+ctest --preset asan -L unit -j2
