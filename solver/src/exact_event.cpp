@@ -559,18 +559,24 @@ private:
       const bool turning_start = std::abs(cross(e0, dF)) > 1e-12 * norm(dF);
       const Vec2 F_now = acc + sc.system.mu_k * e;
       const bool straight_now = std::abs(cross(e, F_now)) <= straight * norm(F_now);
-      const bool creep = sp == 0.0
-                             ? turning_start
-                             : !straight_now && sdot >= 0.0 && sc.system.mu_k * dt > stiff * sp;
+      // After a failed stiff step the explicit one tries first: it is often accurate where the
+      // stiff step is not, and alternating the two at every step wasted ~80 % of the steps
+      // (Fig. 6: 19 000 rejections in 24 000 steps). The stiff step is back when an explicit
+      // step fails.
+      const bool creep = !explicit_first_ && (sp == 0.0 ? turning_start
+                                                        : !straight_now && sdot >= 0.0 &&
+                                                              sc.system.mu_k * dt > stiff * sp);
       odeint::controlled_step_result res;
       if (creep) {
         const double h = dt;
         const bool ok = creeper.try_step(x, t, x1, dt);
         if (ok) t1 = t + h;
+        if (!ok) explicit_first_ = true;
         res = ok ? odeint::success : odeint::fail;
         if (diag_ && ok) ++diag_->creep_steps;
       } else {
         res = stepper.try_step(sys, x, t1, x1, dt);
+        if (res == odeint::fail) explicit_first_ = false;
       }
       if (res == odeint::fail) {
         ++sol_.stats.rejected;
@@ -661,7 +667,12 @@ private:
     State5 u{0.0, x[ix], x[iy], x[ivx], x[ivy]};
     double sigma = 0.0;
     double dsigma = std::min(dt_, h_out_) / norm(velocity(x));
-    const double s_stop = stop_speed * v_peak_;
+    // Declare the stop at round-off of the speed scale, or once |v| is within 10 atol: below
+    // that the integration no longer resolves the velocity, its direction is noise (sin^2 of the
+    // angle to F_in stays O(1e-2)) and the time-error test below can never pass (at rtol 1e-6 an
+    // approach on Fig. 6 took 2e7 steps without ending). The stop time is then |v|/rate ~ 10
+    // atol/rate from the last step: as accurate as the tolerance asked for.
+    const double s_stop = std::max(stop_speed * v_peak_, 10.0 * atol_);
     double s_entry = norm(velocity(x));
     if (diag_) ++diag_->approaches;
     const auto to_state = [](const State5& w) { return State{w[1], w[2], w[3], w[4]}; };
@@ -766,6 +777,7 @@ private:
   Recorder rec_;
   double t_end_, h_out_, rtol_, atol_;
   double dt_ = 0.0;
+  bool explicit_first_ = false; // the last stiff (creep) step failed: try an explicit one
   double v_peak_ = 0.0;
   Vec2 last_direction_{};
 };
