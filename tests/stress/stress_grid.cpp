@@ -106,7 +106,9 @@ std::vector<Factor> factors() {
                  s.run.periods = 1e4;
                  s.run.dt = 1e-2;
                  s.run.alpha = 1e2;
-                 s.run.max_steps = 20'000'000;
+                 // The exact event solver needs ~4300 steps per period here at its default
+                 // rtol 1e-12 (72 % in the stiff creep after each breakaway): 4.3e7 in all.
+                 s.run.max_steps = 100'000'000;
                }});
   return f;
 }
