@@ -147,6 +147,8 @@ class Page(HTMLParser):
 
 
 def full_form(v) -> str:
+    # Written again on purpose, not imported from make_report.py: a formatting bug in the
+    # generator must not be shared by the check that guards it.
     if v is None:
         return "null"
     if isinstance(v, bool):

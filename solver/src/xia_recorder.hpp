@@ -50,6 +50,12 @@ public:
     return true;
   }
 
+  /// The solution, its recorded range starting at its first sample.
+  Solution finish() {
+    if (!solution.samples.empty()) solution.t_begin = solution.samples.front().t;
+    return std::move(solution);
+  }
+
   void fail(Status s, std::string why) {
     solution.status = s;
     solution.message = std::move(why);

@@ -54,8 +54,7 @@ Solution solve_xia_rosenbrock4(const Scene& scene, const SolveOptions& options) 
     if (rec.t_end - t < 1e-12 * std::max(1.0, rec.t_end) && t != t_before) t = rec.t_end;
     if (!rec.accept(t, State{x[0], x[1], x[2], x[3]})) break;
   }
-  if (!rec.solution.samples.empty()) rec.solution.t_begin = rec.solution.samples.front().t;
-  return std::move(rec.solution);
+  return rec.finish();
 }
 
 } // namespace coulomb2d

@@ -23,11 +23,6 @@ struct Counted {
   }
 };
 
-void finish(detail::XiaRecorder& rec) {
-  auto& sol = rec.solution;
-  if (!sol.samples.empty()) sol.t_begin = sol.samples.front().t;
-}
-
 Solution solve_dopri5(const Scene& scene, const SolveOptions& options) {
   detail::XiaRecorder rec(scene, options, std::string(to_string(scene.run.model)) + "/dopri5");
   auto& stats = rec.solution.stats;
@@ -58,8 +53,7 @@ Solution solve_dopri5(const Scene& scene, const SolveOptions& options) {
     if (rec.t_end - t < 1e-12 * std::max(1.0, rec.t_end) && t != t_before) t = rec.t_end;
     if (!rec.accept(t, s)) break;
   }
-  finish(rec);
-  return std::move(rec.solution);
+  return rec.finish();
 }
 
 Solution solve_rk4(const Scene& scene, const SolveOptions& options) {
@@ -79,8 +73,7 @@ Solution solve_rk4(const Scene& scene, const SolveOptions& options) {
     ++stats.steps;
     if (!rec.accept(k + 1 == n ? rec.t_end : t + step, s)) break;
   }
-  finish(rec);
-  return std::move(rec.solution);
+  return rec.finish();
 }
 
 } // namespace
