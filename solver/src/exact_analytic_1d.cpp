@@ -183,7 +183,8 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
       const auto tb =
           exact::find_breakaway(scene.forcing, z * d, mu_s, t, t_end, h, sol.stats.rhs_calls);
       const double t_stop = tb.value_or(t_end);
-      for (double tk = t + h; tk < t_stop; tk += h) rec.sample(stick_sample(tk, z));
+      for (double tk = t + h; tk < t_stop; tk += h)
+        if (rec.records(tk)) rec.sample(stick_sample(tk, z));
       rec.stick(t, t_stop, z * d);
       if (!tb) {
         rec.sample(stick_sample(t_end, z));
@@ -227,8 +228,10 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
           break;
         }
       }
-      const auto [zb, vb] = slide.at(b);
-      if (b < t_end) rec.sample(slip_sample(b, zb, vb, s));
+      if (b < t_end && rec.records(b)) {
+        const auto [zb, vb] = slide.at(b);
+        rec.sample(slip_sample(b, zb, vb, s));
+      }
       a = b;
       ua = ub;
       ca = cb;

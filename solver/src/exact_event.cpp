@@ -451,8 +451,10 @@ public:
         const auto tb = exact::find_breakaway(scene_.forcing, q, sys.mu_s, t, t_end_, h_out_,
                                               sol_.stats.rhs_calls);
         const double t_stop = tb.value_or(t_end_);
-        for (double tk = (std::floor(t / h_out_) + 1.0) * h_out_; tk < t_stop; tk += h_out_)
-          rec_.sample(Recorder::stick_sample(scene_, tk, q));
+        for (double k =
+                 std::max(std::floor(t / h_out_) + 1.0, std::ceil(options_.record_from / h_out_));
+             k * h_out_ < t_stop; k += 1.0)
+          rec_.sample(Recorder::stick_sample(scene_, k * h_out_, q));
         rec_.stick(t, t_stop, q);
         if (!tb) {
           rec_.sample(Recorder::stick_sample(scene_, t_end_, q));
@@ -575,7 +577,7 @@ private:
         res = ok ? odeint::success : odeint::fail;
         if (diag_ && ok) ++diag_->creep_steps;
       } else {
-        res = stepper.try_step(sys, x, t1, x1, dt);
+        res = stepper.try_step(sys, x, a0, t1, x1, dt); // a0 = f(x, t): rkf78's first stage
         if (res == odeint::fail) explicit_first_ = false;
       }
       if (res == odeint::fail) {
@@ -624,8 +626,12 @@ private:
       }
       if (!count_step(t_stop.value_or(t1))) return SlideEnd::failed;
       // output: the grid times inside the step from fresh single steps, then the step's end
+      // (only from record_from on: before it no sample is built)
       const double t_last = t_stop.value_or(t1);
-      for (double tk = (std::floor(t / h_out_) + 1.0) * h_out_; tk < t_last; tk += h_out_) {
+      const double k0 =
+          std::max(std::floor(t / h_out_) + 1.0, std::ceil(options_.record_from / h_out_));
+      for (double k = k0; k * h_out_ < t_last; k += 1.0) {
+        const double tk = k * h_out_;
         State y;
         if (creep) { // the stiff step's own method for the sample (an RK step would be unstable)
           State err;
@@ -650,7 +656,8 @@ private:
       x = x1;
       t = to_end ? t_end_ : t1;
       dt_ = dt;
-      rec_.sample(Recorder::slip_sample(sc, t, x, direction_of(velocity(x), e0)));
+      if (rec_.records(t))
+        rec_.sample(Recorder::slip_sample(sc, t, x, direction_of(velocity(x), e0)));
     }
     return SlideEnd::end;
   }
@@ -754,7 +761,7 @@ private:
           return SlideEnd::stop;
         }
       }
-      rec_.sample(Recorder::slip_sample(sc, t, x, e));
+      if (rec_.records(t)) rec_.sample(Recorder::slip_sample(sc, t, x, e));
       if (rate < 0.0 && sp1 > 2.0 * s_entry) {
         // the speed grows again (a sharp turn, or a slow start): back to steps in t
         dt_ = std::max(sp1 * dsigma, 1e-6 * h_out_);

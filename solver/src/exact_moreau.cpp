@@ -113,7 +113,7 @@ Solution solve_exact_moreau(const Scene& scene, const SolveOptions& options) {
     t = t1;
     F0 = F1;
     ++sol.stats.steps;
-    rec.sample(sample_of(t, q, v));
+    if (rec.records(t)) rec.sample(sample_of(t, q, v));
     if (options.progress && k % 4096 == 0) options.progress(t / t_end);
   }
   if (stick_begin >= 0.0) rec.stick(stick_begin, t, q);

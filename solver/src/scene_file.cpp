@@ -559,15 +559,15 @@ AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path,
     const std::string key = dotted(path, "series");
     for (const char* k : {"beta", "Omega", "phi", "harmonics"})
       if (t.get(k))
-        c.fail(key, std::string(": a time series cannot be combined with ") + k + " in [" + path +
-                        "]",
+        c.fail(key,
+               std::string(": a time series cannot be combined with ") + k + " in [" + path + "]",
                "series alone");
     Series::Interpolation interp = Series::Interpolation::linear;
     if (how && *how == "cubic") {
       interp = Series::Interpolation::cubic;
     } else if (how && *how != "linear") {
-      c.fail(dotted(path, "interpolation"), " = \"" + printable(*how, 64) +
-                                                "\": must be \"linear\" or \"cubic\"",
+      c.fail(dotted(path, "interpolation"),
+             " = \"" + printable(*how, 64) + "\": must be \"linear\" or \"cubic\"",
              "linear | cubic");
     }
     std::filesystem::path file = *series;

@@ -66,6 +66,9 @@ public:
   static Sample stick_sample(const Scene&, double t, Vec2 q);
 
   void sample(const Sample& s);
+  /// True when a sample at t would be kept (t >= record_from): solvers build a sample only then,
+  /// so that the part of a run before record_from costs no output work.
+  bool records(double t) const { return t >= record_from_; }
   /// Records an event (always) and its before/after samples (from record_from on). Returns false
   /// when the chatter guard or the event budget fired: the solution's status is then set.
   bool event(EventKind kind, const Sample& before, const Sample& after);

@@ -38,7 +38,11 @@ constexpr double dot(Vec2 a, Vec2 b) {
 constexpr double cross(Vec2 a, Vec2 b) {
   return a.x * b.y - a.y * b.x;
 }
+/// |a|: sqrt(x^2 + y^2) where the square neither overflows nor underflows (the hot path of every
+/// right-hand side), std::hypot otherwise.
 inline double norm(Vec2 a) {
+  const double r2 = a.x * a.x + a.y * a.y;
+  if (r2 > 1e-290 && r2 < 1e290) return std::sqrt(r2);
   return std::hypot(a.x, a.y);
 }
 /// Rotation by the angle `angle` (counter-clockwise).
