@@ -12,6 +12,7 @@
 #include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 
 #include "coulomb2d/exact_model.hpp"
+#include "radau5.hpp"
 
 namespace coulomb2d::exact {
 
@@ -223,146 +224,31 @@ struct SlipSystem {
   }
 };
 
-/// The slide at very low speed: the friction direction relaxes on the time scale |v|/mu_k
-/// (d(mu_k e)/dv = mu_k (I - e e^T)/|v|), which makes the slow creep after a breakaway at
-/// |F_in| = mu_k stiff for explicit steps. This is odeint's rosenbrock4 (Shampine's L-stable
-/// 4(3) pair, the coefficients of odeint's default_rosenbrock_coefficients) ported to
-/// std::array (Boost 1.74's uBLAS does not compile as C++20) with the analytic Jacobian.
-class Creep {
-public:
-  Creep(const SlipSystem& slip, double atol, double rtol) : f_(slip), atol_(atol), rtol_(rtol) {}
-
-  /// One step of size dt from (x, t): xout and the embedded error estimate.
-  void step(const State& x, double t, State& xout, double dt, State& err) const {
-    constexpr double gamma = 0.25, d1 = 0.25, d2 = -0.1043, d3 = 0.1035,
-                     d4 = 0.3620000000000023e-01, c2 = 0.386, c3 = 0.21, c4 = 0.63;
-    constexpr double c21 = -0.5668800000000000e+01, a21 = 0.1544000000000000e+01;
-    constexpr double c31 = -0.2430093356833875e+01, c32 = -0.2063599157091915e+00;
-    constexpr double a31 = 0.9466785280815826e+00, a32 = 0.2557011698983284e+00;
-    constexpr double c41 = -0.1073529058151375e+00, c42 = -0.9594562251023355e+01,
-                     c43 = -0.2047028614809616e+02;
-    constexpr double a41 = 0.3314825187068521e+01, a42 = 0.2896124015972201e+01,
-                     a43 = 0.9986419139977817e+00;
-    constexpr double c51 = 0.7496443313967647e+01, c52 = -0.1024680431464352e+02,
-                     c53 = -0.3399990352819905e+02, c54 = 0.1170890893206160e+02;
-    constexpr double a51 = 0.1221224509226641e+01, a52 = 0.6019134481288629e+01,
-                     a53 = 0.1253708332932087e+02, a54 = -0.6878860361058950e+00;
-    constexpr double c61 = 0.8083246795921522e+01, c62 = -0.7981132988064893e+01,
-                     c63 = -0.3152159432874371e+02, c64 = 0.1631930543123136e+02,
-                     c65 = -0.6058818238834054e+01;
-    double M[4][4];
-    State dfdt, dx, g1, g2, g3, g4, g5, xt, dn;
-    f_(x, dx, t);
-    jacobian(x, t, dt, dx, M, dfdt);
-    for (int r = 0; r < 4; ++r) {
-      for (int c = 0; c < 4; ++c) M[r][c] = -M[r][c];
-      M[r][r] += 1.0 / (gamma * dt);
-    }
-    int piv[4];
-    lu(M, piv);
-    for (int i = 0; i < 4; ++i) g1[i] = dx[i] + dt * d1 * dfdt[i];
-    solve(M, piv, g1);
-    for (int i = 0; i < 4; ++i) xt[i] = x[i] + a21 * g1[i];
-    f_(xt, dn, t + c2 * dt);
-    for (int i = 0; i < 4; ++i) g2[i] = dn[i] + dt * d2 * dfdt[i] + c21 * g1[i] / dt;
-    solve(M, piv, g2);
-    for (int i = 0; i < 4; ++i) xt[i] = x[i] + a31 * g1[i] + a32 * g2[i];
-    f_(xt, dn, t + c3 * dt);
-    for (int i = 0; i < 4; ++i)
-      g3[i] = dn[i] + dt * d3 * dfdt[i] + (c31 * g1[i] + c32 * g2[i]) / dt;
-    solve(M, piv, g3);
-    for (int i = 0; i < 4; ++i) xt[i] = x[i] + a41 * g1[i] + a42 * g2[i] + a43 * g3[i];
-    f_(xt, dn, t + c4 * dt);
-    for (int i = 0; i < 4; ++i)
-      g4[i] = dn[i] + dt * d4 * dfdt[i] + (c41 * g1[i] + c42 * g2[i] + c43 * g3[i]) / dt;
-    solve(M, piv, g4);
-    for (int i = 0; i < 4; ++i)
-      xt[i] = x[i] + a51 * g1[i] + a52 * g2[i] + a53 * g3[i] + a54 * g4[i];
-    f_(xt, dn, t + dt);
-    for (int i = 0; i < 4; ++i)
-      g5[i] = dn[i] + (c51 * g1[i] + c52 * g2[i] + c53 * g3[i] + c54 * g4[i]) / dt;
-    solve(M, piv, g5);
-    for (int i = 0; i < 4; ++i) xt[i] += g5[i];
-    f_(xt, dn, t + dt);
-    for (int i = 0; i < 4; ++i)
-      err[i] = dn[i] + (c61 * g1[i] + c62 * g2[i] + c63 * g3[i] + c64 * g4[i] + c65 * g5[i]) / dt;
-    solve(M, piv, err);
-    for (int i = 0; i < 4; ++i) xout[i] = xt[i] + err[i];
-  }
-
-  /// A controlled step (rosenbrock4_controller's rule): true and (x1, t + dt) when accepted;
-  /// dt becomes the next proposal either way.
-  bool try_step(const State& x, double t, State& x1, double& dt) const {
-    State err;
-    step(x, t, x1, dt, err);
-    double e = 0.0;
-    for (int i = 0; i < 4; ++i)
-      e = std::max(e,
-                   std::abs(err[i]) / (atol_ + rtol_ * std::max(std::abs(x[i]), std::abs(x1[i]))));
-    const double fac = std::clamp(std::pow(e, 0.25) / 0.9, 1.0 / 6.0, 5.0);
-    const double dt_new = dt / fac;
-    if (!(e <= 1.0)) {
-      dt = std::isfinite(dt_new) ? dt_new : dt / 6.0;
-      return false;
-    }
-    dt = dt_new;
-    return true;
-  }
-
-private:
-  // At rest (the start of a slide) the friction term's Jacobian is that of the speed the step
-  // reaches halfway along the start direction v_ref.
-  void jacobian(const State& x, double t, double dt, const State& dx, double J[4][4],
-                State& dfdt) const {
-    const System& sys = f_.scene->system;
+/// The Jacobian of SlipSystem for the stiff steps (radau5.hpp). The friction term
+/// -mu_k sgn(v.v_ref) v/|v| has the derivative -mu_k sgn(v.v_ref) (I - e e^T)/|v|: the friction
+/// direction relaxes on the time scale |v|/mu_k, which makes slow slides stiff for explicit
+/// steps. At rest (the start of a slide) the speed is that the step reaches halfway along the
+/// start direction v_ref: |v'| h/2, or at a breakaway with |F_in| = mu_k, d|F_in|/dt h^2/8. The
+/// Newton iteration converges whatever the Jacobian, so this scale costs iterations at most.
+struct SlipJacobian {
+  const SlipSystem* f;
+  void operator()(const State& x, double t, double h, const State& dx, detail::Mat4& J) const {
+    const Scene& sc = *f->scene;
     const Vec2 v = velocity(x);
     double sp = norm(v);
-    Vec2 e = sp > 0.0 ? v / sp : exact::unit_or_zero(f_.v_ref);
-    if (sp == 0.0) // |v'| dt / 2, or at a breakaway with |F_in| = mu_k: d|F_in|/dt dt^2 / 8
-      sp = std::max(0.5 * dt * std::hypot(dx[2], dx[3]),
-                    0.125 * dt * dt * std::abs(dot(e, f_.scene->forcing.rate(t))));
-    const double k = sp > 0.0 ? sys.mu_k / sp : 0.0;
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) J[r][c] = 0.0;
+    Vec2 e = sp > 0.0 ? v / sp : exact::unit_or_zero(f->v_ref);
+    const double sign = dot(v, f->v_ref) < 0.0 ? -1.0 : 1.0;
+    if (sp == 0.0)
+      sp = std::max(0.5 * h * std::hypot(dx[2], dx[3]),
+                    0.125 * h * h * std::abs(dot(e, sc.forcing.rate(t))));
+    const double k = sp > 0.0 ? sign * sc.system.mu_k / sp : 0.0;
+    J = {};
     J[0][2] = J[1][3] = 1.0;
     J[2][0] = J[3][1] = -1.0;
-    J[2][2] = -sys.xi_x - k * (1.0 - e.x * e.x);
+    J[2][2] = -sc.system.xi_x - k * (1.0 - e.x * e.x);
     J[2][3] = J[3][2] = k * e.x * e.y;
-    J[3][3] = -sys.xi_y - k * (1.0 - e.y * e.y);
-    const Vec2 dF = f_.scene->forcing.rate(t);
-    dfdt = {0.0, 0.0, dF.x, dF.y};
+    J[3][3] = -sc.system.xi_y - k * (1.0 - e.y * e.y);
   }
-  static void lu(double M[4][4], int piv[4]) {
-    for (int i = 0; i < 4; ++i) piv[i] = i;
-    for (int k = 0; k < 4; ++k) {
-      int p = k;
-      for (int i = k + 1; i < 4; ++i)
-        if (std::abs(M[i][k]) > std::abs(M[p][k])) p = i;
-      if (p != k) {
-        std::swap(M[p], M[k]);
-        std::swap(piv[p], piv[k]);
-      }
-      for (int i = k + 1; i < 4; ++i) {
-        M[i][k] /= M[k][k];
-        for (int j = k + 1; j < 4; ++j) M[i][j] -= M[i][k] * M[k][j];
-      }
-    }
-  }
-  static void solve(const double M[4][4], const int piv[4], State& b) {
-    State y;
-    for (int i = 0; i < 4; ++i) {
-      y[i] = b[piv[i]];
-      for (int j = 0; j < i; ++j) y[i] -= M[i][j] * y[j];
-    }
-    for (int i = 3; i >= 0; --i) {
-      for (int j = i + 1; j < 4; ++j) y[i] -= M[i][j] * y[j];
-      y[i] /= M[i][i];
-    }
-    b = y;
-  }
-
-  const SlipSystem& f_;
-  double atol_, rtol_;
 };
 
 /// The same slide in the variable sigma with dt/dsigma = |v| (the approach to a stop): with
@@ -495,6 +381,13 @@ private:
     return std::move(sol_);
   }
 
+  // The index k of the first output time k h_out strictly after t and not before record_from.
+  double next_output(double t) const {
+    double k = std::max(std::floor(t / h_out_) + 1.0, std::ceil(options_.record_from / h_out_));
+    while (k * h_out_ <= t) k += 1.0;
+    return k;
+  }
+
   bool count_step(double t) {
     ++sol_.stats.steps;
     if (options_.progress && sol_.stats.steps % 256 == 0)
@@ -507,7 +400,14 @@ private:
     return true;
   }
 
+  // Every rejected step passes here: a step underflow, or (a bound on the rejections, so that
+  // no cycle of rejected steps can run unbounded) more rejections than run.max_steps.
   bool underflow(double t, double dt) {
+    if (sol_.stats.rejected > scene_.run.max_steps) {
+      rec_.fail(Status::step_budget, "more than " + std::to_string(scene_.run.max_steps) +
+                                         " rejected steps at t = " + std::to_string(t));
+      return true;
+    }
     if (dt > 16.0 * eps2 * std::abs(t) + 1e-300) return false;
     rec_.fail(Status::step_underflow,
               "step size " + std::to_string(dt) + " at t = " + std::to_string(t));
@@ -523,7 +423,13 @@ private:
         odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
             atol_, rtol_, 1.0, 1.0));
     odeint::runge_kutta_fehlberg78<State> single;
-    const Creep creeper(sys, atol_, rtol_);
+    const auto rhs = [&sys](const State& y, State& dy, double tt) { sys(y, dy, tt); };
+    const auto jac = [&sys](const State& y, double tt, double h, const State& dy, detail::Mat4& J) {
+      SlipJacobian{&sys}(y, tt, h, dy, J);
+    };
+    detail::RadauStats radau_stats;
+    detail::Radau5<decltype(rhs), decltype(jac)> radau(rhs, jac, rtol_, atol_, radau_stats);
+    bool last_stiff = false; // the last accepted step was a Radau step
     v_peak_ = norm(velocity(x));
     while (t < t_end_) {
       const Vec2 v0 = velocity(x);
@@ -550,36 +456,45 @@ private:
         }
       }
       double dt = std::min(dt_, t_end_ - t);
-      const bool to_end = dt == t_end_ - t;
       State x1;
       double t1 = t;
-      // Creep (speed far below what explicit steps resolve stably): rosenbrock4 in t.
-      // Stiff when the friction direction relaxes faster than the step, mu_k dt / |v| > 1/2,
-      // while the speed grows; from rest always (the relaxation rate there is ~ mu_k/(|v'| tau))
-      // unless F_in keeps its direction (a straight start: no perpendicular dynamics).
+      // Stiff slides (Radau IIA, radau5.hpp): the friction direction relaxes at the rate
+      // mu_k/|v|, and an explicit step longer than about |v|/(2 mu_k) is held back by that
+      // relaxation however smooth the motion (the circle at rtol 1e-10: h = 0.07 with
+      // mu_k/|v| = 8.5). A step is stiff when mu_k dt > stiff |v| for the proposed dt; from rest
+      // always (the relaxation rate there is ~ mu_k/(|v'| tau)) unless F_in keeps its direction
+      // (a straight start: no perpendicular dynamics). A Radau step costs about 2.5 rkf78 steps
+      // (measured), so it takes over where it is proposed steps above |v|/mu_k.
       const Vec2 dF = sc.forcing.rate(t);
       const bool turning_start = std::abs(cross(e0, dF)) > 1e-12 * norm(dF);
       const Vec2 F_now = acc + sc.system.mu_k * e;
       const bool straight_now = std::abs(cross(e, F_now)) <= straight * norm(F_now);
-      // After a failed stiff step the explicit one tries first: it is often accurate where the
-      // stiff step is not, and alternating the two at every step wasted ~80 % of the steps
-      // (Fig. 6: 19 000 rejections in 24 000 steps). The stiff step is back when an explicit
-      // step fails.
-      const bool creep = !explicit_first_ && (sp == 0.0 ? turning_start
-                                                        : !straight_now && sdot >= 0.0 &&
-                                                              sc.system.mu_k * dt > stiff * sp);
+      // (A switch with hysteresis, explicit steps handing over at mu_k dt > 0.4 |v| with 2.5
+      // times their step, was tried: it cycled between rejected steps of both kinds.)
+      const bool creep =
+          sp == 0.0 ? turning_start : !straight_now && sc.system.mu_k * dt > stiff * sp;
+      bool to_end = dt == t_end_ - t;
       odeint::controlled_step_result res;
+      bool on_grid = false; // the stiff step was shortened to end on an output time
       if (creep) {
+        if (!last_stiff) radau.reset();
+        // In the recorded window a stiff step ends on the output grid (its collocation
+        // polynomial is only of order 3: no dense output at the tolerance).
+        const double t_grid = next_output(t) * h_out_;
+        if (rec_.records(t_grid) && t_grid < t + dt) {
+          dt = t_grid - t;
+          on_grid = true;
+          to_end = false;
+        }
         const double h = dt;
-        const bool ok = creeper.try_step(x, t, x1, dt);
-        if (ok) t1 = t + h;
-        if (!ok) explicit_first_ = true;
+        const bool ok = radau.try_step(x, t, x1, h, dt);
+        if (ok) t1 = on_grid ? t_grid : t + h;
         res = ok ? odeint::success : odeint::fail;
         if (diag_ && ok) ++diag_->creep_steps;
       } else {
         res = stepper.try_step(sys, x, a0, t1, x1, dt); // a0 = f(x, t): rkf78's first stage
-        if (res == odeint::fail) explicit_first_ = false;
       }
+      if (res == odeint::success) last_stiff = creep;
       if (res == odeint::fail) {
         ++sol_.stats.rejected;
         dt_ = dt;
@@ -628,17 +543,11 @@ private:
       // output: the grid times inside the step from fresh single steps, then the step's end
       // (only from record_from on: before it no sample is built)
       const double t_last = t_stop.value_or(t1);
-      const double k0 =
-          std::max(std::floor(t / h_out_) + 1.0, std::ceil(options_.record_from / h_out_));
-      for (double k = k0; k * h_out_ < t_last; k += 1.0) {
+      const double k0 = next_output(t);
+      for (double k = k0; !creep && k * h_out_ < t_last; k += 1.0) { // (stiff steps: on_grid)
         const double tk = k * h_out_;
         State y;
-        if (creep) { // the stiff step's own method for the sample (an RK step would be unstable)
-          State err;
-          creeper.step(x, t, y, tk - t, err);
-        } else {
-          single.do_step(sys, x, t, y, tk - t);
-        }
+        single.do_step(sys, x, t, y, tk - t);
         rec_.sample(Recorder::slip_sample(sc, tk, y, direction_of(velocity(y), e0)));
       }
       if (t_stop) {
@@ -692,10 +601,7 @@ private:
       if (res == odeint::fail) {
         ++sol_.stats.rejected;
         dsigma = ds;
-        if (ds * sp <= 16.0 * eps2 * std::abs(t) + 1e-300) {
-          rec_.fail(Status::step_underflow, "approach step underflow at t = " + std::to_string(t));
-          return SlideEnd::failed;
-        }
+        if (underflow(t, ds * sp)) return SlideEnd::failed; // (dt = |v| dsigma)
         continue;
       }
       if (!std::all_of(u1.begin(), u1.end(), [](double a) { return std::isfinite(a); })) {
@@ -720,6 +626,7 @@ private:
       if (u1[3] * u[3] + u1[4] * u[4] <= 0.0) { // v never passes 0 in sigma: an inaccurate step
         ++sol_.stats.rejected;
         dsigma = 0.5 * (s1 - sigma);
+        if (underflow(t, dsigma * sp)) return SlideEnd::failed;
         continue;
       }
       if (!count_step(sys.t_base + u1[0])) return SlideEnd::failed;
@@ -774,7 +681,7 @@ private:
   static constexpr double stop_speed = 1e-14;      // relative to the slide's peak speed
   static constexpr double stop_check = 1e-6;       // |v| at a located root: a stop, not a turn
   static constexpr double stop_time_error = 1e-14; // extrapolated stop: bound of the time error
-  static constexpr double stiff = 0.5;             // mu_k dt / |v| above this: rosenbrock4
+  static constexpr double stiff = 1.0;             // mu_k dt / |v| above this: Radau IIA
   static constexpr double straight = 1e-13;        // |sin(angle(v, F_in))| below: a straight motion
 
   const Scene& scene_;
@@ -784,7 +691,6 @@ private:
   Recorder rec_;
   double t_end_, h_out_, rtol_, atol_;
   double dt_ = 0.0;
-  bool explicit_first_ = false; // the last stiff (creep) step failed: try an explicit one
   double v_peak_ = 0.0;
   Vec2 last_direction_{};
 };

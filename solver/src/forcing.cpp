@@ -148,6 +148,45 @@ double AxisForcing::value(double t) const {
   return F;
 }
 
+void AxisForcing::cache_phase() {
+  if (!harmonics_.empty()) {
+    cos_phi_ = std::cos(harmonics_[0].phi);
+    sin_phi_ = std::sin(harmonics_[0].phi);
+  }
+}
+
+namespace {
+/// Both axes single harmonic terms of one frequency (Figs. 3-6 and 8, the circle): one sincos
+/// of Omega t serves both, cos(Omega t + phi) = cos(Omega t) cos(phi) - sin(Omega t) sin(phi)
+/// (a few ulp from std::cos of the sum; the forcing is half the cost of the exact model's
+/// right-hand side, and this halves that half).
+const Harmonic* shared_term(const AxisForcing& x, const AxisForcing& y) {
+  const Harmonic* hx = x.single_term();
+  const Harmonic* hy = y.single_term();
+  return hx && hy && hx->Omega == hy->Omega ? hx : nullptr;
+}
+} // namespace
+
+Vec2 Forcing::value(double t) const {
+  if (const Harmonic* h = shared_term(x, y)) {
+    const double c = std::cos(h->Omega * t), s = std::sin(h->Omega * t);
+    const Harmonic &hx = x.harmonics()[0], &hy = y.harmonics()[0];
+    return {hx.beta * (c * x.cos_phi() - s * x.sin_phi()),
+            hy.beta * (c * y.cos_phi() - s * y.sin_phi())};
+  }
+  return {x.value(t), y.value(t)};
+}
+
+Vec2 Forcing::rate(double t) const {
+  if (const Harmonic* h = shared_term(x, y)) {
+    const double c = std::cos(h->Omega * t), s = std::sin(h->Omega * t);
+    const Harmonic &hx = x.harmonics()[0], &hy = y.harmonics()[0];
+    return {-hx.beta * hx.Omega * (s * x.cos_phi() + c * x.sin_phi()),
+            -hy.beta * hy.Omega * (s * y.cos_phi() + c * y.sin_phi())};
+  }
+  return {x.rate(t), y.rate(t)};
+}
+
 double AxisForcing::rate(double t) const {
   double dF = series_ ? series_->rate(t) : 0.0;
   for (const Harmonic& h : harmonics_) dF -= h.beta * h.Omega * std::sin(h.Omega * t + h.phi);

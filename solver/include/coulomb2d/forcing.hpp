@@ -55,9 +55,13 @@ Series read_series_csv(const std::filesystem::path& file, Series::Interpolation 
 class AxisForcing {
 public:
   AxisForcing() = default;
-  explicit AxisForcing(std::vector<Harmonic> harmonics) : harmonics_(std::move(harmonics)) {}
+  explicit AxisForcing(std::vector<Harmonic> harmonics) : harmonics_(std::move(harmonics)) {
+    cache_phase();
+  }
   AxisForcing(std::vector<Harmonic> harmonics, std::shared_ptr<const Series> series)
-      : harmonics_(std::move(harmonics)), series_(std::move(series)) {}
+      : harmonics_(std::move(harmonics)), series_(std::move(series)) {
+    cache_phase();
+  }
   static AxisForcing harmonic(double beta, double Omega, double phi) {
     return AxisForcing({Harmonic{beta, Omega, phi}});
   }
@@ -80,17 +84,27 @@ public:
   /// solvers stop there instead of stepping across.
   const std::vector<double>& breakpoints() const;
 
+  /// The one harmonic term of a harmonic-only axis with a single term, else nullptr; with
+  /// cos(phi) and sin(phi) of that term (Forcing::value shares one sincos between the axes).
+  const Harmonic* single_term() const {
+    return !series_ && harmonics_.size() == 1 ? harmonics_.data() : nullptr;
+  }
+  double cos_phi() const { return cos_phi_; }
+  double sin_phi() const { return sin_phi_; }
+
 private:
+  void cache_phase();
   std::vector<Harmonic> harmonics_;
   std::shared_ptr<const Series> series_;
+  double cos_phi_ = 1.0, sin_phi_ = 0.0; // of harmonics_[0]
 };
 
 /// Both axes: F(t) = (F_x(t), F_y(t)).
 struct Forcing {
   AxisForcing x;
   AxisForcing y;
-  Vec2 value(double t) const { return {x.value(t), y.value(t)}; }
-  Vec2 rate(double t) const { return {x.rate(t), y.rate(t)}; }
+  Vec2 value(double t) const; ///< (F_x(t), F_y(t))
+  Vec2 rate(double t) const;  ///< (F_x'(t), F_y'(t))
   double max_frequency() const;
   bool harmonic_only() const { return x.harmonic_only() && y.harmonic_only(); }
   /// The first breakpoint of either axis strictly after t (infinity when none).

@@ -1,0 +1,341 @@
+#pragma once
+// Radau IIA of order 5 for a 4-dimensional system y' = f(y, t): the algorithm of Hairer and
+// Wanner's RADAU5 (Solving Ordinary Differential Equations II, 2nd ed., Sec. IV.8): three
+// collocation stages at c = (4 - sqrt 6)/10, (4 + sqrt 6)/10, 1; the simplified Newton iteration
+// on the stage system transformed by T (one real and one complex 4x4 LU per step); the starting
+// values from the previous step's collocation polynomial; the embedded error estimate
+// (I - h gamma0 J)^-1 [f(y0) + (d1 Z1 + d2 Z2 + d3 Z3)/h] of ESTRAD; the tolerance transformation
+// rtol -> 0.1 rtol^(2/3); Gustafsson's predictive step-size controller. Internal to solver/src
+// (the exact event solver's stiff slides: exact_event.cpp).
+//
+// Why here: a slide at speed |v| has the friction-direction relaxation rate mu_k/|v| (PHYSICS.md,
+// exact law): explicit steps are limited to about |v|/(2 mu_k) however smooth the motion, and
+// the start of a slide from rest (|v| ~ tau^2 after a breakaway at |F_in| = mu_s = mu_k) is
+// singular. Radau IIA is L-stable and stiffly accurate; its Newton iteration converges to the
+// stage solution whatever the Jacobian's quality, so an approximate Jacobian at rest costs
+// iterations, not accuracy.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstdint>
+
+namespace coulomb2d::detail {
+
+using Vec4 = std::array<double, 4>;
+using Mat4 = std::array<std::array<double, 4>, 4>;
+
+/// Dense LU with partial pivoting of a 4x4 matrix (real or complex).
+template <class T> class Lu4 {
+public:
+  T a[4][4];
+  bool factor() {
+    for (int i = 0; i < 4; ++i) piv_[i] = i;
+    for (int k = 0; k < 4; ++k) {
+      int p = k;
+      for (int i = k + 1; i < 4; ++i)
+        if (magnitude(a[i][k]) > magnitude(a[p][k])) p = i;
+      if (a[p][k] == T(0)) return false;
+      if (p != k) {
+        for (int j = 0; j < 4; ++j) std::swap(a[p][j], a[k][j]);
+        std::swap(piv_[p], piv_[k]);
+      }
+      inv_[k] = reciprocal(a[k][k]);
+      for (int i = k + 1; i < 4; ++i) {
+        a[i][k] *= inv_[k];
+        for (int j = k + 1; j < 4; ++j) a[i][j] -= a[i][k] * a[k][j];
+      }
+    }
+    return true;
+  }
+  void solve(T b[4]) const {
+    T y[4];
+    for (int i = 0; i < 4; ++i) {
+      y[i] = b[piv_[i]];
+      for (int j = 0; j < i; ++j) y[i] -= a[i][j] * y[j];
+    }
+    for (int i = 3; i >= 0; --i) {
+      for (int j = i + 1; j < 4; ++j) y[i] -= a[i][j] * y[j];
+      y[i] *= inv_[i];
+    }
+    for (int i = 0; i < 4; ++i) b[i] = y[i];
+  }
+
+private:
+  // (complex division by the library is a slow, overflow-guarded call; the pivots here are
+  // O(1/h) with no risk of overflow)
+  static double magnitude(double x) { return std::abs(x); }
+  static double magnitude(std::complex<double> z) {
+    return std::abs(z.real()) + std::abs(z.imag());
+  }
+  static double reciprocal(double x) { return 1.0 / x; }
+  static std::complex<double> reciprocal(std::complex<double> z) {
+    const double n = z.real() * z.real() + z.imag() * z.imag();
+    return {z.real() / n, -z.imag() / n};
+  }
+  int piv_[4] = {0, 1, 2, 3};
+  T inv_[4];
+};
+
+struct RadauStats {
+  std::int64_t rhs_calls = 0;
+  std::int64_t newton_iterations = 0;
+  std::int64_t decompositions = 0; ///< Jacobians with their two LU decompositions
+};
+
+/// F: void(const Vec4& y, Vec4& f, double t).
+/// Jac: void(const Vec4& y, double t, double h, const Vec4& f, Mat4& J), with f = f(y, t) and h
+/// the step being attempted (for a Jacobian that needs a speed scale at rest).
+template <class F, class Jac> class Radau5 {
+public:
+  Radau5(F f, Jac jac, double rtol, double atol, RadauStats& stats)
+      : f_(f), jac_(jac), stats_(&stats) {
+    const double q = atol / rtol;
+    rtol_ = 0.1 * std::pow(rtol, 2.0 / 3.0);
+    atol_ = rtol_ * q;
+    fnewt_ = std::max(10.0 * eps / rtol_, std::min(0.03, std::sqrt(rtol_)));
+  }
+
+  /// Forget the previous step (another stepper ran in between): no predictor, fresh controller.
+  void reset() {
+    have_cont_ = false;
+    first_ = true;
+    reject_ = false;
+    reuse_ = false;
+  }
+
+  /// One attempted step of size h from (y, t): true with y1 = y(t + h). Either way h_next is the
+  /// proposal for the next attempt.
+  bool try_step(const Vec4& y, double t, Vec4& y1, double h, double& h_next) {
+    Vec4 f0;
+    f_(y, f0, t);
+    ++stats_->rhs_calls;
+    const double fac1 = u1 / h, alphn = alpha / h, betan = beta / h;
+    // RADAU5's reuse: the previous step's matrices when h is unchanged and its Newton iteration
+    // contracted fast (theta <= 1e-3); else a fresh Jacobian and two LUs.
+    if (!(reuse_ && h == h_lu_)) {
+      Mat4 J;
+      jac_(y, t, h, f0, J);
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+          e1_.a[i][j] = -J[i][j];
+          e2_.a[i][j] = -J[i][j];
+        }
+      for (int i = 0; i < 4; ++i) {
+        e1_.a[i][i] += fac1;
+        e2_.a[i][i] += std::complex<double>(alphn, betan);
+      }
+      ++stats_->decompositions;
+      if (!e1_.factor() || !e2_.factor()) {
+        reuse_ = false;
+        h_next = 0.5 * h;
+        return false;
+      }
+      h_lu_ = h;
+    }
+    reuse_ = false;
+    const Lu4<double>& e1 = e1_;
+    const Lu4<std::complex<double>>& e2 = e2_;
+    Vec4 scal;
+    for (int i = 0; i < 4; ++i) scal[i] = atol_ + rtol_ * std::abs(y[i]);
+
+    // Starting values: the collocation polynomial of the previous step, else zero.
+    Vec4 z1{}, z2{}, z3{}, w1{}, w2{}, w3{}; // Z (stage increments) and W = T^-1 Z
+    if (have_cont_ && t == t_cont_) {
+      const double c3q = h / h_cont_, c1q = c1 * c3q, c2q = c2 * c3q;
+      for (int i = 0; i < 4; ++i) {
+        const double k1 = cont_[1][i], k2 = cont_[2][i], k3 = cont_[3][i];
+        z1[i] = c1q * (k1 + (c1q - c2m1) * (k2 + (c1q - c1m1) * k3));
+        z2[i] = c2q * (k1 + (c2q - c2m1) * (k2 + (c2q - c1m1) * k3));
+        z3[i] = c3q * (k1 + (c3q - c2m1) * (k2 + (c3q - c1m1) * k3));
+        w1[i] = ti11 * z1[i] + ti12 * z2[i] + ti13 * z3[i];
+        w2[i] = ti21 * z1[i] + ti22 * z2[i] + ti23 * z3[i];
+        w3[i] = ti31 * z1[i] + ti32 * z2[i] + ti33 * z3[i];
+      }
+    }
+
+    // The simplified Newton iteration (RADAU5's convergence monitor: theta, faccon).
+    double faccon = std::pow(std::max(faccon_, eps), 0.8);
+    double dynold = 0.0, thqold = 0.0, theta = 1e-3; // (RADAU5: theta = thet at the start)
+    int newt = 0;
+    while (true) {
+      if (newt >= max_newton) {
+        h_next = 0.5 * h;
+        return fail();
+      }
+      Vec4 a1, a2, a3, x;
+      for (int i = 0; i < 4; ++i) x[i] = y[i] + z1[i];
+      f_(x, a1, t + c1 * h);
+      for (int i = 0; i < 4; ++i) x[i] = y[i] + z2[i];
+      f_(x, a2, t + c2 * h);
+      for (int i = 0; i < 4; ++i) x[i] = y[i] + z3[i];
+      f_(x, a3, t + h);
+      stats_->rhs_calls += 3;
+      ++stats_->newton_iterations;
+      double r1[4];
+      std::complex<double> r2[4];
+      for (int i = 0; i < 4; ++i) {
+        const double b1 = ti11 * a1[i] + ti12 * a2[i] + ti13 * a3[i];
+        const double b2 = ti21 * a1[i] + ti22 * a2[i] + ti23 * a3[i];
+        const double b3 = ti31 * a1[i] + ti32 * a2[i] + ti33 * a3[i];
+        r1[i] = b1 - w1[i] * fac1;
+        r2[i] = {b2 - w2[i] * alphn + w3[i] * betan, b3 - w3[i] * alphn - w2[i] * betan};
+      }
+      e1.solve(r1);
+      e2.solve(r2);
+      ++newt;
+      double dyno = 0.0;
+      for (int i = 0; i < 4; ++i) {
+        const double n1 = r1[i] / scal[i], n2 = r2[i].real() / scal[i], n3 = r2[i].imag() / scal[i];
+        dyno += n1 * n1 + n2 * n2 + n3 * n3;
+      }
+      dyno = std::sqrt(dyno / 12.0);
+      if (newt > 1 && newt < max_newton) {
+        const double thq = dyno / dynold;
+        theta = newt == 2 ? thq : std::sqrt(thq * thqold);
+        thqold = thq;
+        if (!(theta < 0.99)) { // diverging: halve the step
+          h_next = 0.5 * h;
+          return fail();
+        }
+        faccon = theta / (1.0 - theta);
+        double dyth = faccon * dyno / fnewt_;
+        for (int k = 0; k < max_newton - 1 - newt; ++k) dyth *= theta;
+        if (dyth >= 1.0) { // would not converge within max_newton: a shorter step
+          const double qnewt = std::clamp(dyth, 1e-4, 20.0);
+          h_next = 0.8 * h * std::pow(qnewt, -1.0 / (4.0 + max_newton - 1 - newt));
+          return fail();
+        }
+      }
+      dynold = std::max(dyno, eps);
+      for (int i = 0; i < 4; ++i) {
+        w1[i] += r1[i];
+        w2[i] += r2[i].real();
+        w3[i] += r2[i].imag();
+        z1[i] = t11 * w1[i] + t12 * w2[i] + t13 * w3[i];
+        z2[i] = t21 * w1[i] + t22 * w2[i] + t23 * w3[i];
+        z3[i] = t31 * w1[i] + w2[i];
+      }
+      if (!std::isfinite(dyno)) {
+        h_next = 0.5 * h;
+        return fail();
+      }
+      if (faccon * dyno <= fnewt_) break;
+    }
+    faccon_ = faccon;
+
+    // The error estimate (ESTRAD), refined with one more f evaluation after a rejection.
+    double e[4];
+    Vec4 g;
+    for (int i = 0; i < 4; ++i) {
+      g[i] = (d1 * z1[i] + d2 * z2[i] + d3 * z3[i]) / h;
+      e[i] = g[i] + f0[i];
+    }
+    e1.solve(e);
+    double err = scaled_norm(e, scal);
+    if (err >= 1.0 && (first_ || reject_)) {
+      Vec4 x, fx;
+      for (int i = 0; i < 4; ++i) x[i] = y[i] + e[i];
+      f_(x, fx, t);
+      ++stats_->rhs_calls;
+      for (int i = 0; i < 4; ++i) e[i] = fx[i] + g[i];
+      e1.solve(e);
+      err = scaled_norm(e, scal);
+    }
+    const double fac = std::min(safety, safety * (1 + 2 * max_newton) / (newt + 2 * max_newton));
+    // the new step within h/5 ... 8 h
+    double quot = std::clamp(std::sqrt(std::sqrt(err)) / fac, 0.125, 5.0);
+    double h_new = h / quot;
+    if (!(err < 1.0)) {
+      h_next = first_ ? 0.1 * h : h_new;
+      return fail();
+    }
+    if (!first_) { // Gustafsson's predictive controller
+      const double facgus =
+          std::clamp(h_acc_ / h * std::sqrt(err / std::sqrt(erracc_)) / safety, 0.125, 5.0);
+      quot = std::max(quot, facgus);
+      h_new = h / quot;
+    }
+    h_acc_ = h;
+    erracc_ = std::max(0.01, err);
+    if (reject_) h_new = std::min(h_new, h);
+    first_ = false;
+    reject_ = false;
+    // y1 and the collocation polynomial (the next step's predictor)
+    for (int i = 0; i < 4; ++i) {
+      y1[i] = y[i] + z3[i];
+      cont_[1][i] = (z2[i] - z3[i]) / c2m1;
+      const double ak = (z1[i] - z2[i]) / c1mc2;
+      const double acont3 = (ak - z1[i] / c1) / c2;
+      cont_[2][i] = (ak - cont_[1][i]) / c1m1;
+      cont_[3][i] = cont_[2][i] - acont3;
+    }
+    have_cont_ = true;
+    t_cont_ = t + h;
+    h_cont_ = h;
+    // keep h (and the matrices) when the change would be small (RADAU5's quot1 = 1, quot2 = 1.2)
+    const double q = h_new / h;
+    if (theta <= 1e-3 && q >= 1.0 && q <= 1.2) {
+      h_next = h;
+      reuse_ = true;
+    } else {
+      h_next = h_new;
+    }
+    return true;
+  }
+
+private:
+  bool fail() {
+    reject_ = true;
+    return false;
+  }
+  static double scaled_norm(const double e[4], const Vec4& scal) {
+    double s = 0.0;
+    for (int i = 0; i < 4; ++i) s += (e[i] / scal[i]) * (e[i] / scal[i]);
+    return std::max(std::sqrt(s / 4.0), 1e-10);
+  }
+
+  static constexpr double eps = 2.220446049250313e-16;
+  static constexpr int max_newton = 7;
+  static constexpr double safety = 0.9;
+  // c, c - 1, the error-estimate weights d, and the eigenvalues of A^-1: gamma0 = u1 (real) and
+  // alpha +- i beta (Hairer's constants; sqrt 6 = 2.449489742783178, 81^(1/3), 9^(1/3)).
+  static constexpr double sq6 = 2.449489742783178098;
+  static constexpr double c1 = (4.0 - sq6) / 10.0, c2 = (4.0 + sq6) / 10.0;
+  static constexpr double c1m1 = c1 - 1.0, c2m1 = c2 - 1.0, c1mc2 = c1 - c2;
+  static constexpr double d1 = -(13.0 + 7.0 * sq6) / 3.0, d2 = (-13.0 + 7.0 * sq6) / 3.0,
+                          d3 = -1.0 / 3.0;
+  static constexpr double p1 = 4.326748710922225, p2 = 2.080083823051904; // 81^(1/3), 9^(1/3)
+  static constexpr double u1 = 30.0 / (6.0 + p1 - p2);
+  static constexpr double alpha0 = (12.0 - p1 + p2) / 60.0,
+                          beta0 = (p1 + p2) * 1.7320508075688772 / 60.0;
+  static constexpr double alpha = alpha0 / (alpha0 * alpha0 + beta0 * beta0);
+  static constexpr double beta = beta0 / (alpha0 * alpha0 + beta0 * beta0);
+  // T and T^-1, which bring A^-1 to block-diagonal form (RADAU5's T11 ... TI33)
+  static constexpr double t11 = .091232394870892942792, t12 = -.14125529502095420843,
+                          t13 = -.030029194105147424492, t21 = .24171793270710701896,
+                          t22 = .20412935229379993199, t23 = .38294211275726193779,
+                          t31 = .96604818261509293619;
+  static constexpr double ti11 = 4.325579890063155351, ti12 = .33919925181580986954,
+                          ti13 = .54177053993587487119, ti21 = -4.1787185915519047273,
+                          ti22 = -.32768282076106238708, ti23 = .47662355450055045196,
+                          ti31 = -.50287263494578687595, ti32 = 2.5719269498556054292,
+                          ti33 = -.59603920482822492497;
+
+  F f_;
+  Jac jac_;
+  RadauStats* stats_;
+  double rtol_, atol_, fnewt_;
+  double faccon_ = 1.0;
+  bool first_ = true, reject_ = false;
+  double h_acc_ = 0.0, erracc_ = 0.01;
+  bool have_cont_ = false;
+  double t_cont_ = 0.0, h_cont_ = 1.0;
+  Vec4 cont_[4]{};
+  Lu4<double> e1_;
+  Lu4<std::complex<double>> e2_;
+  double h_lu_ = 0.0;
+  bool reuse_ = false;
+};
+
+} // namespace coulomb2d::detail

@@ -1,0 +1,107 @@
+// The Radau IIA stepper of the exact event solver's stiff slides (solver/src/radau5.hpp), checked
+// on problems with closed-form solutions: a non-stiff pair of harmonic oscillators (the error
+// follows the tolerance) and a stiff Prothero-Robinson problem (the step is not limited by the
+// stiffness, the answer is the smooth solution).
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "../../solver/src/radau5.hpp"
+
+namespace {
+
+using coulomb2d::detail::Mat4;
+using coulomb2d::detail::Radau5;
+using coulomb2d::detail::RadauStats;
+using coulomb2d::detail::Vec4;
+
+struct Integration {
+  Vec4 y{};
+  long steps = 0;
+  long attempts = 0;
+};
+
+template <class F, class J>
+Integration integrate(F f, J jac, Vec4 y, double t_end, double rtol, RadauStats& stats) {
+  Radau5<F, J> r(f, jac, rtol, rtol / 100.0, stats);
+  Integration out;
+  double t = 0.0, h = 1e-3;
+  while (t < t_end && out.attempts < 1'000'000) {
+    const double step = std::min(h, t_end - t);
+    Vec4 y1;
+    ++out.attempts;
+    if (r.try_step(y, t, y1, step, h)) {
+      y = y1;
+      t = step == t_end - t ? t_end : t + step;
+      ++out.steps;
+    }
+  }
+  out.y = y;
+  return out;
+}
+
+// x'' = -x and y'' = -9 y: (x, y, x', y') = (cos t, cos 3t, -sin t, -3 sin 3t).
+TEST(Radau5, HarmonicOscillatorsFollowTheTolerance) {
+  const auto f = [](const Vec4& y, Vec4& d, double) { d = {y[2], y[3], -y[0], -9.0 * y[1]}; };
+  const auto jac = [](const Vec4&, double, double, const Vec4&, Mat4& J) {
+    J = {};
+    J[0][2] = J[1][3] = 1.0;
+    J[2][0] = -1.0;
+    J[3][1] = -9.0;
+  };
+  const double T = 10.0;
+  const Vec4 exact{std::cos(T), std::cos(3 * T), -std::sin(T), -3 * std::sin(3 * T)};
+  double previous = 1.0;
+  for (double rtol : {1e-6, 1e-8, 1e-10, 1e-12}) {
+    RadauStats stats;
+    const Integration run = integrate(f, jac, {1.0, 1.0, 0.0, 0.0}, T, rtol, stats);
+    double err = 0.0;
+    for (int i = 0; i < 4; ++i) err = std::max(err, std::abs(run.y[i] - exact[i]));
+    std::printf("rtol %.0e: error %.3e in %ld steps (%ld attempts, %ld Newton iterations)\n", rtol,
+                err, run.steps, run.attempts, static_cast<long>(stats.newton_iterations));
+    // The global error over ~5 periods of the fast oscillator, within 100 rtol: RADAU5 controls
+    // the local error (its order-3 estimate against the transformed tolerance 0.1 rtol^(2/3)),
+    // and the global one is the sum over the 170-1600 steps (measured: 3 ... 30 rtol)...
+    EXPECT_LT(err, 100.0 * rtol + 1e-13) << "rtol " << rtol;
+    // ... and it falls with the tolerance (at 1e-12 round-off takes part: a factor 3 at least).
+    EXPECT_LT(err, previous / 3.0) << "rtol " << rtol;
+    previous = err;
+  }
+}
+
+// y_i' = lambda (y_i - g_i(t)) + g_i'(t) with lambda = -1e4: from y(0) = g(0) the solution is
+// g(t) = (sin t, cos t, sin 2t, cos 2t); an explicit method would need ~|lambda| T / 4 = 25 000
+// steps for t in [0, 10] whatever the tolerance.
+TEST(Radau5, StiffProtheroRobinsonTakesTheSmoothSolutionsSteps) {
+  constexpr double lambda = -1e4;
+  const auto g = [](double t) -> Vec4 {
+    return {std::sin(t), std::cos(t), std::sin(2 * t), std::cos(2 * t)};
+  };
+  const auto dg = [](double t) -> Vec4 {
+    return {std::cos(t), -std::sin(t), 2 * std::cos(2 * t), -2 * std::sin(2 * t)};
+  };
+  const auto f = [&](const Vec4& y, Vec4& d, double t) {
+    const Vec4 gt = g(t), dgt = dg(t);
+    for (int i = 0; i < 4; ++i) d[i] = lambda * (y[i] - gt[i]) + dgt[i];
+  };
+  const auto jac = [](const Vec4&, double, double, const Vec4&, Mat4& J) {
+    J = {};
+    for (int i = 0; i < 4; ++i) J[i][i] = lambda;
+  };
+  const double T = 10.0;
+  for (double rtol : {1e-6, 1e-8, 1e-10}) {
+    RadauStats stats;
+    const Integration run = integrate(f, jac, g(0.0), T, rtol, stats);
+    const Vec4 exact = g(T);
+    double err = 0.0;
+    for (int i = 0; i < 4; ++i) err = std::max(err, std::abs(run.y[i] - exact[i]));
+    std::printf("rtol %.0e: error %.3e in %ld steps\n", rtol, err, run.steps);
+    EXPECT_LT(err, 100.0 * rtol) << "rtol " << rtol; // (as above; measured 2 ... 33 rtol)
+    // the steps resolve sin 2t, not 1/|lambda|
+    EXPECT_LT(run.steps, 2500) << "rtol " << rtol;
+  }
+}
+
+} // namespace
