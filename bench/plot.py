@@ -473,7 +473,25 @@ def floors(cases, fits, out):
     mo = cheapest([c for c in sc if c["key"] == "exact/moreau"], 1e-5)
     if ev:
         ev = ev[0]
-        if mo:
+        mos = sorted([c for c in sc if c["key"] == "exact/moreau" and ok(c) and c["error"] > 0],
+                     key=lambda c: -c["setting"])
+        above = [c for c in mos if c["error"] > 1e-5]
+        if mo and above and above[-1]["setting"] > mo["setting"]:
+            # The cost at error exactly 1e-5, interpolated in log-log between the measured dt that
+            # misses it and the one that reaches it: the grid point alone would overstate what
+            # Moreau-Jean needs (the stricter reading; both are printed).
+            a_, b_ = above[-1], mo
+            w = math.log(1e-5 / a_["error"]) / math.log(b_["error"] / a_["error"])
+            t_mo = math.exp(math.log(a_["cpu_per_period"]) + w * (math.log(b_["cpu_per_period"])
+                                                                 - math.log(a_["cpu_per_period"])))
+            dt_mo = math.exp(math.log(a_["setting"]) + w * (math.log(b_["setting"]) - math.log(a_["setting"])))
+            ratio = t_mo / ev["cpu_per_period"]
+            how = (f"interpolated in log-log between the measured `{a_['name'].split('/scene')[0]}` (error "
+                   f"{a_['error']:.1e}, {fmt_time(a_['cpu_per_period'])}) and `{b_['name'].split('/scene')[0]}` "
+                   f"(error {b_['error']:.1e}, {fmt_time(b_['cpu_per_period'])}): dt = {dt_mo:.2e}; against the "
+                   f"measured grid point {b_['setting']:g} the ratio would be "
+                   f"{b_['cpu_per_period'] / ev['cpu_per_period']:.3g}")
+        elif mo:
             ratio = mo["cpu_per_period"] / ev["cpu_per_period"]
             how = f"`{mo['name'].split('/scene')[0]}` (error {mo['error']:.1e}) measured"
             t_mo = mo["cpu_per_period"]

@@ -215,13 +215,27 @@ struct SlipSystem {
   void operator()(const State& s, State& ds, double t) const {
     ++*calls;
     const Vec2 v = velocity(s);
-    const Vec2 F_in = exact::input_force(scene->system, scene->forcing.value(t), position(s), v);
+    const Vec2 F_in = exact::input_force(scene->system, forcing(t), position(s), v);
     const double sp = norm(v);
     Vec2 e = sp > 0.0 ? v / sp : exact::unit_or_zero(F_in);
     if (dot(v, v_ref) < 0.0) e = -e;
     const Vec2 a = F_in - scene->system.mu_k * e;
     ds = {v.x, v.y, a.x, a.y};
   }
+  // F(t) remembered for the last 4 times: a Radau step evaluates its 3 stage times once per
+  // Newton iteration (the forcing is a quarter of the cost of a stiff step otherwise).
+  Vec2 forcing(double t) const {
+    for (int i = 0; i < 4; ++i)
+      if (cache_t_[i] == t) return cache_F_[i];
+    next_ = (next_ + 1) % 4;
+    cache_t_[next_] = t;
+    return cache_F_[next_] = scene->forcing.value(t);
+  }
+  mutable double cache_t_[4] = {
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  mutable Vec2 cache_F_[4] = {};
+  mutable int next_ = 0;
 };
 
 /// The Jacobian of SlipSystem for the stiff steps (radau5.hpp). The friction term
@@ -487,7 +501,7 @@ private:
           to_end = false;
         }
         const double h = dt;
-        const bool ok = radau.try_step(x, t, x1, h, dt);
+        const bool ok = radau.try_step(x, t, a0, x1, h, dt); // a0 = f(x, t)
         if (ok) t1 = on_grid ? t_grid : t + h;
         res = ok ? odeint::success : odeint::fail;
         if (diag_ && ok) ++diag_->creep_steps;

@@ -17,13 +17,34 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <complex>
 #include <cstdint>
 
 namespace coulomb2d::detail {
 
 using Vec4 = std::array<double, 4>;
 using Mat4 = std::array<std::array<double, 4>, 4>;
+
+/// A complex number with plain arithmetic: std::complex's operators guard against NaN and
+/// overflow by a library call (__muldc3, __divdc3), 20 % of a stiff step in the profile; the
+/// numbers here are O(1/h) pivots and O(1) data.
+struct Cx {
+  double re = 0.0, im = 0.0;
+  constexpr Cx() = default;
+  constexpr Cx(double r, double i = 0.0) : re(r), im(i) {}
+  friend constexpr Cx operator*(Cx a, Cx b) {
+    return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
+  }
+  friend constexpr Cx operator-(Cx a, Cx b) { return {a.re - b.re, a.im - b.im}; }
+  constexpr Cx& operator*=(Cx b) { return *this = *this * b; }
+  constexpr Cx& operator-=(Cx b) { return *this = *this - b; }
+  constexpr Cx& operator+=(Cx b) {
+    re += b.re;
+    im += b.im;
+    return *this;
+  }
+  friend constexpr Cx operator-(Cx a) { return {-a.re, -a.im}; }
+  friend constexpr bool operator==(Cx a, Cx b) { return a.re == b.re && a.im == b.im; }
+};
 
 /// Dense LU with partial pivoting of a 4x4 matrix (real or complex).
 template <class T> class Lu4 {
@@ -62,16 +83,13 @@ public:
   }
 
 private:
-  // (complex division by the library is a slow, overflow-guarded call; the pivots here are
-  // O(1/h) with no risk of overflow)
+  // (a reciprocal per pivot, then multiplications)
   static double magnitude(double x) { return std::abs(x); }
-  static double magnitude(std::complex<double> z) {
-    return std::abs(z.real()) + std::abs(z.imag());
-  }
+  static double magnitude(Cx z) { return std::abs(z.re) + std::abs(z.im); }
   static double reciprocal(double x) { return 1.0 / x; }
-  static std::complex<double> reciprocal(std::complex<double> z) {
-    const double n = z.real() * z.real() + z.imag() * z.imag();
-    return {z.real() / n, -z.imag() / n};
+  static Cx reciprocal(Cx z) {
+    const double n = z.re * z.re + z.im * z.im;
+    return {z.re / n, -z.im / n};
   }
   int piv_[4] = {0, 1, 2, 3};
   T inv_[4];
@@ -110,6 +128,10 @@ public:
     Vec4 f0;
     f_(y, f0, t);
     ++stats_->rhs_calls;
+    return try_step(y, t, f0, y1, h, h_next);
+  }
+  /// The same with f0 = f(y, t) given.
+  bool try_step(const Vec4& y, double t, const Vec4& f0, Vec4& y1, double h, double& h_next) {
     const double fac1 = u1 / h, alphn = alpha / h, betan = beta / h;
     // RADAU5's reuse: the previous step's matrices when h is unchanged and its Newton iteration
     // contracted fast (theta <= 1e-3); else a fresh Jacobian and two LUs.
@@ -123,7 +145,7 @@ public:
         }
       for (int i = 0; i < 4; ++i) {
         e1_.a[i][i] += fac1;
-        e2_.a[i][i] += std::complex<double>(alphn, betan);
+        e2_.a[i][i] += Cx(alphn, betan);
       }
       ++stats_->decompositions;
       if (!e1_.factor() || !e2_.factor()) {
@@ -135,9 +157,9 @@ public:
     }
     reuse_ = false;
     const Lu4<double>& e1 = e1_;
-    const Lu4<std::complex<double>>& e2 = e2_;
-    Vec4 scal;
-    for (int i = 0; i < 4; ++i) scal[i] = atol_ + rtol_ * std::abs(y[i]);
+    const Lu4<Cx>& e2 = e2_;
+    Vec4 inv_scal; // 1 / (atol + rtol |y|)
+    for (int i = 0; i < 4; ++i) inv_scal[i] = 1.0 / (atol_ + rtol_ * std::abs(y[i]));
 
     // Starting values: the collocation polynomial of the previous step, else zero.
     Vec4 z1{}, z2{}, z3{}, w1{}, w2{}, w3{}; // Z (stage increments) and W = T^-1 Z
@@ -173,7 +195,7 @@ public:
       stats_->rhs_calls += 3;
       ++stats_->newton_iterations;
       double r1[4];
-      std::complex<double> r2[4];
+      Cx r2[4];
       for (int i = 0; i < 4; ++i) {
         const double b1 = ti11 * a1[i] + ti12 * a2[i] + ti13 * a3[i];
         const double b2 = ti21 * a1[i] + ti22 * a2[i] + ti23 * a3[i];
@@ -186,7 +208,8 @@ public:
       ++newt;
       double dyno = 0.0;
       for (int i = 0; i < 4; ++i) {
-        const double n1 = r1[i] / scal[i], n2 = r2[i].real() / scal[i], n3 = r2[i].imag() / scal[i];
+        const double n1 = r1[i] * inv_scal[i], n2 = r2[i].re * inv_scal[i],
+                     n3 = r2[i].im * inv_scal[i];
         dyno += n1 * n1 + n2 * n2 + n3 * n3;
       }
       dyno = std::sqrt(dyno / 12.0);
@@ -210,8 +233,8 @@ public:
       dynold = std::max(dyno, eps);
       for (int i = 0; i < 4; ++i) {
         w1[i] += r1[i];
-        w2[i] += r2[i].real();
-        w3[i] += r2[i].imag();
+        w2[i] += r2[i].re;
+        w3[i] += r2[i].im;
         z1[i] = t11 * w1[i] + t12 * w2[i] + t13 * w3[i];
         z2[i] = t21 * w1[i] + t22 * w2[i] + t23 * w3[i];
         z3[i] = t31 * w1[i] + w2[i];
@@ -232,7 +255,7 @@ public:
       e[i] = g[i] + f0[i];
     }
     e1.solve(e);
-    double err = scaled_norm(e, scal);
+    double err = scaled_norm(e, inv_scal);
     if (err >= 1.0 && (first_ || reject_)) {
       Vec4 x, fx;
       for (int i = 0; i < 4; ++i) x[i] = y[i] + e[i];
@@ -240,7 +263,7 @@ public:
       ++stats_->rhs_calls;
       for (int i = 0; i < 4; ++i) e[i] = fx[i] + g[i];
       e1.solve(e);
-      err = scaled_norm(e, scal);
+      err = scaled_norm(e, inv_scal);
     }
     const double fac = std::min(safety, safety * (1 + 2 * max_newton) / (newt + 2 * max_newton));
     // the new step within h/5 ... 8 h
@@ -289,9 +312,9 @@ private:
     reject_ = true;
     return false;
   }
-  static double scaled_norm(const double e[4], const Vec4& scal) {
+  static double scaled_norm(const double e[4], const Vec4& inv_scal) {
     double s = 0.0;
-    for (int i = 0; i < 4; ++i) s += (e[i] / scal[i]) * (e[i] / scal[i]);
+    for (int i = 0; i < 4; ++i) s += (e[i] * inv_scal[i]) * (e[i] * inv_scal[i]);
     return std::max(std::sqrt(s / 4.0), 1e-10);
   }
 
@@ -333,7 +356,7 @@ private:
   double t_cont_ = 0.0, h_cont_ = 1.0;
   Vec4 cont_[4]{};
   Lu4<double> e1_;
-  Lu4<std::complex<double>> e2_;
+  Lu4<Cx> e2_;
   double h_lu_ = 0.0;
   bool reuse_ = false;
 };
