@@ -47,6 +47,34 @@ std::optional<double> find_upcrossing(const std::function<double(double)>& g,
 std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu_s, double t0,
                                      double t1, double h, std::int64_t& calls);
 
+/// The breakaway search of a mass stuck at z_s d on the line d of a collinear scene, whose forcing
+/// is F(t) = d G(t) (collinear_direction): the time find_breakaway(forcing, z_s d, ...) finds.
+/// When G is one harmonic, G(t) = beta cos(Omega t + phi) with Omega > 0 (the terms of both axes
+/// with equal Omega combined), it is in closed form: the first t > t0 with G(t) = z_s + mu_s
+/// rising or G(t) = z_s - mu_s falling (acos), polished by a Newton step on G to ~1e-15. Any other
+/// forcing (several frequencies, a constant term, a time series), and the cases where the closed
+/// form cannot decide as the sampled search does (a crossing tangent to the level, or within
+/// 1e-9 of t0 or t1), take find_breakaway. The forcing must outlive this object. (Used by the
+/// 1-D solver and defined with it, exact_analytic_1d.cpp.)
+class LineBreakaway {
+public:
+  LineBreakaway(const Forcing& forcing, Vec2 d);
+  /// True when G is one harmonic: the closed form is tried first.
+  bool harmonic() const { return Omega_ > 0.0; }
+  struct Result {
+    std::optional<double> t;  ///< the breakaway time; nullopt when it stays stuck up to t1
+    bool closed_form = false; ///< false: find_breakaway decided
+  };
+  /// The first breakaway in (t0, t1]; h and calls as for find_breakaway.
+  Result operator()(double z_s, double mu_s, double t0, double t1, double h,
+                    std::int64_t& calls) const;
+
+private:
+  const Forcing* forcing_;
+  Vec2 d_;
+  double beta_ = 0.0, Omega_ = 0.0, phi_ = 0.0; // G(t) = beta cos(Omega t + phi), beta > 0
+};
+
 /// Fills a Solution: samples (from SolveOptions::record_from on), events with the two samples
 /// before and after, stick intervals, and the chatter guard.
 class Recorder {
