@@ -371,6 +371,49 @@ Stop stop_time(const Slide& slide, double lo, double hi, const Jet& jlo, const J
   return {hi, j.z, j.G, j.dG};
 }
 
+/// The stop of a slide from rest at a (s z'(a) = 0, s z'' >= 0 there: s z' > 0 just after a)
+/// whose s z' is back at or below 0 at b, one output step later: s z' is sampled at a + (b - a)
+/// j/16 for the first sample at or below 0, with the last positive one before it (halving towards
+/// a when even the first is not positive), and the root is located between them. Before this, a
+/// slide from rest that ended within its first output step was taken to end at a itself: a stop
+/// of zero length, and the same reversal again (an undamped line with mu_s = mu_k chattered).
+/// A zero-length slide is kept only when no positive sample is found within 2^-40 (b - a).
+Stop short_slide_stop(const Slide& slide, double a, double b, const Jet& ja, const Jet& jb,
+                      Complex* P, std::int64_t& calls) {
+  const double s = slide.s;
+  double lo = a, hi = b;
+  Jet jlo = ja, jhi = jb;
+  bool found = false;
+  for (int j = 1; j <= 16 && !found; ++j) {
+    const double tj = j == 16 ? b : a + (b - a) * j / 16.0;
+    const Jet jj = j == 16 ? jb : slide.at(tj, P);
+    ++calls;
+    if (s * jj.dz > 0.0) {
+      lo = tj;
+      jlo = jj;
+    } else {
+      hi = tj;
+      jhi = jj;
+      found = lo > a;
+      break;
+    }
+  }
+  for (int k = 0; k < 40 && !(lo > a); ++k) { // the first sample was already at or below 0
+    const double tm = a + 0.5 * (hi - a);
+    const Jet jm = slide.at(tm, P);
+    ++calls;
+    if (s * jm.dz > 0.0) {
+      lo = tm;
+      jlo = jm;
+    } else {
+      hi = tm;
+      jhi = jm;
+    }
+  }
+  if (!(lo > a)) return Stop{a, ja.z, ja.G, ja.dG};
+  return stop_time(slide, lo, hi, jlo, jhi, P, calls);
+}
+
 double sgn(double a) {
   return a > 0.0 ? 1.0 : (a < 0.0 ? -1.0 : 0.0);
 }
@@ -573,9 +616,12 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
         }();
         ++sol.stats.rhs_calls;
         const double ub = s * jb.dz, cb = s * jb.ddz;
-        if (ub <= 0.0) { // (ua = 0 only at a start from rest, where s z'' >= 0: degenerate)
-          stop = ua > 0.0 ? stop_time(slide, a, b, ja, jb, scratch.data(), sol.stats.rhs_calls)
-                          : Stop{a, ja.z, ja.G, ja.dG};
+        if (ub <= 0.0 && ua > 0.0) {
+          stop = stop_time(slide, a, b, ja, jb, scratch.data(), sol.stats.rhs_calls);
+          break;
+        }
+        if (ub <= 0.0) { // a slide from rest (ua = 0) that ends within this output step
+          stop = short_slide_stop(slide, a, b, ja, jb, scratch.data(), sol.stats.rhs_calls);
           break;
         }
         if (ua > 0.0 && ca < 0.0 && cb > 0.0) { // a local minimum of s z' in (a, b)

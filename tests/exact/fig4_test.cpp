@@ -46,5 +46,36 @@ TEST(Fig4, EventSolverAgreesWithTheAnalytic1D) {
   }
 }
 
+// A slide from rest that ends within one output step (undamped, mu_s = mu_k, found by the
+// analytic solver's speed-up review): the 1-D solver took such a slide to end where it began, a
+// stop of zero length followed by the same reversal, and reported chattering at t = 15.95. The
+// slide lasts about 0.06 (output step 0.098); both solvers must run through and agree.
+TEST(Fig4, ShortSlideFromRestIsNotAZeroLengthStop) {
+  Scene s;
+  s.system = System{0.0, 0.0, 0.1, 0.1};
+  s.forcing.x = AxisForcing({Harmonic{1.0, 0.6, 0.3}});
+  s.run.model = Model::exact;
+  s.run.duration = 40.0;
+  const Solution a = solve_exact_analytic_1d(s, {});
+  ASSERT_TRUE(a.ok()) << a.message;
+  s.run.rtol = 1e-12;
+  const Solution e = solve_exact_event(s, {});
+  ASSERT_TRUE(e.ok()) << e.message;
+  ASSERT_EQ(a.events.size(), e.events.size());
+  double worst_t = 0.0;
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].kind, e.events[i].kind) << "event " << i;
+    worst_t = std::max(worst_t, std::abs(a.events[i].t - e.events[i].t));
+  }
+  const State& x = a.samples.back().state;
+  const State& y = e.samples.back().state;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) worst = std::max(worst, std::abs(x[i] - y[i]));
+  std::printf("[short slide] %zu events, max event-time difference %.2e, final state %.2e\n",
+              a.events.size(), worst_t, worst);
+  EXPECT_LT(worst_t, 1e-10); // (the event solver at rtol 1e-12; the 1-D one exact to round-off)
+  EXPECT_LT(worst, 1e-10);
+}
+
 } // namespace
 } // namespace coulomb2d
