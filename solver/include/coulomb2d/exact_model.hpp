@@ -36,10 +36,11 @@ bool stop_is_reversal(Vec2 F_in, Vec2 dF_in, double mu_s);
 /// h, a local maximum between two samples (a + to - sign change of dg) is located and checked so
 /// that a short excursion above zero is not missed, and the crossing is refined with TOMS 748 to
 /// 1e-14 + 4 ulp in time. A start value g(t0) >= 0 is never a crossing (strict sign change), so
-/// an event just handled at t0 is not found again. `calls` counts evaluations of g and dg.
+/// an event just handled at t0 is not found again; g must exceed `margin` (not merely 0) for a
+/// crossing, so that a touch at round-off is not one. `calls` counts evaluations of g and dg.
 std::optional<double> find_upcrossing(const std::function<double(double)>& g,
                                       const std::function<double(double)>& dg, double t0, double t1,
-                                      double h, std::int64_t& calls);
+                                      double h, std::int64_t& calls, double margin);
 
 /// The breakaway time of a mass stuck at q_s from t0: the first upward crossing of
 /// |F(t) - q_s|^2 - mu_s^2 in (t0, t1] (find_upcrossing with spacing h); nullopt when it stays
