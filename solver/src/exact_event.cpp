@@ -485,12 +485,12 @@ private:
       const bool straight_now = std::abs(cross(e, F_now)) <= straight * norm(F_now);
       // (A switch with hysteresis, explicit steps handing over at mu_k dt > 0.4 |v| with 2.5
       // times their step, was tried: it cycled between rejected steps of both kinds.)
-      const bool creep =
+      const bool stiff_step =
           sp == 0.0 ? turning_start : !straight_now && sc.system.mu_k * dt > stiff * sp;
       bool to_end = dt == t_end_ - t;
       odeint::controlled_step_result res;
       bool on_grid = false; // the stiff step was shortened to end on an output time
-      if (creep) {
+      if (stiff_step) {
         if (!last_stiff) radau.reset();
         // In the recorded window a stiff step ends on the output grid (its collocation
         // polynomial is only of order 3: no dense output at the tolerance).
@@ -504,11 +504,11 @@ private:
         const bool ok = radau.try_step(x, t, a0, x1, h, dt); // a0 = f(x, t)
         if (ok) t1 = on_grid ? t_grid : t + h;
         res = ok ? odeint::success : odeint::fail;
-        if (diag_ && ok) ++diag_->creep_steps;
+        if (diag_ && ok) ++diag_->stiff_steps;
       } else {
         res = stepper.try_step(sys, x, a0, t1, x1, dt); // a0 = f(x, t): rkf78's first stage
       }
-      if (res == odeint::success) last_stiff = creep;
+      if (res == odeint::success) last_stiff = stiff_step;
       if (res == odeint::fail) {
         ++sol_.stats.rejected;
         dt_ = dt;
@@ -525,7 +525,7 @@ private:
       // round-off of the slide's speed, else a sharp turn: retry with a shorter step.
       std::optional<double> t_stop;
       State x_stop{};
-      if (creep && dot(velocity(x1), sys.v_ref) <= 0.0) { // a stop while creeping: shorter steps
+      if (stiff_step && dot(velocity(x1), sys.v_ref) <= 0.0) { // a stop in a stiff step: shorter
         ++sol_.stats.rejected;
         dt_ = 0.5 * (t1 - t);
         if (underflow(t, dt_)) return SlideEnd::failed;
@@ -558,7 +558,7 @@ private:
       // (only from record_from on: before it no sample is built)
       const double t_last = t_stop.value_or(t1);
       const double k0 = next_output(t);
-      for (double k = k0; !creep && k * h_out_ < t_last; k += 1.0) { // (stiff steps: on_grid)
+      for (double k = k0; !stiff_step && k * h_out_ < t_last; k += 1.0) { // (stiff steps: on_grid)
         const double tk = k * h_out_;
         State y;
         single.do_step(sys, x, t, y, tk - t);

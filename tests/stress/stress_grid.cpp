@@ -106,8 +106,9 @@ std::vector<Factor> factors() {
                  s.run.periods = 1e4;
                  s.run.dt = 1e-2;
                  s.run.alpha = 1e2;
-                 // The exact event solver needs ~4300 steps per period here at its default
-                 // rtol 1e-12 (72 % in the stiff creep after each breakaway): 4.3e7 in all.
+                 // The exact event solver needed ~4300 steps per period here at its default
+                 // rtol 1e-12 with the rosenbrock4 creep after each breakaway (4.3e7 in all);
+                 // with Radau IIA stiff steps 5.2e6. The budget also serves rk4 and Moreau.
                  s.run.max_steps = 100'000'000;
                }});
   return f;

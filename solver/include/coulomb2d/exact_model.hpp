@@ -126,7 +126,7 @@ struct EventDiagnostics {
   std::int64_t approaches = 0;
   std::int64_t approach_steps = 0;
   std::int64_t stops = 0;
-  std::int64_t creep_steps = 0; ///< Radau IIA steps (stiff slides: radau5.hpp)
+  std::int64_t stiff_steps = 0; ///< Radau IIA steps (stiff slides: radau5.hpp)
 };
 /// solve_exact_event with its diagnostics.
 Solution solve_exact_event(const Scene&, const SolveOptions&, EventDiagnostics&);
