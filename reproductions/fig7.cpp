@@ -7,6 +7,8 @@
 //   C  whole-mass stops per forcing cycle of each axis (PHYSICS.md item 11);
 //   D  component stops per forcing cycle of its own axis.
 #include <cmath>
+#include <numbers>
+#include <string>
 
 #include "figures.hpp"
 #include "scene_runs.hpp"
@@ -97,6 +99,42 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
     convergence_study(res, "fig7", load_scene(res.options(), file), S.exact, alpha, 1.0);
 }
 
+// The phases are not in the caption (PHYSICS.md item 10). With Omega_x != Omega_y a shift of time
+// changes both, so the steady orbits form a one-parameter family: phi_y swept with phi_x = 0
+// covers it. The exact model's reading-C counts per phase (no expectation: a measurement of what
+// the unstated phases could change).
+json phase_sweep(Results& res, const std::string& side, const std::string& file, double px,
+                 double py, std::string& summary) {
+  json rows = json::array();
+  int same = 0, n = 0;
+  for (const double k : {0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75}) {
+    Scene s = with_model(load_scene(res.options(), file), Model::exact);
+    Harmonic h = s.forcing.y.harmonics().at(0);
+    h.phi = k * std::numbers::pi;
+    s.forcing.y = AxisForcing({h});
+    const Run r = run("fig7 " + side + " phi_y " + fmt(k) + " pi", s);
+    const StopCounts c = stop_counts(r);
+    const bool ok = r.sol.ok();
+    const bool match =
+        ok && std::abs(c.per_x_cycle - px) <= 1e-9 && std::abs(c.per_y_cycle - py) <= 1e-9;
+    same += match;
+    ++n;
+    rows.push_back({{"phi_y_over_pi", k},
+                    {"status", std::string(to_string(r.sol.status))},
+                    {"whole_mass_stops_per_period", c.whole},
+                    {"C_per_x_cycle", c.per_x_cycle},
+                    {"C_per_y_cycle", c.per_y_cycle},
+                    {"paper_pair_reproduced", match}});
+    summary +=
+        (summary.empty() ? "" : ", ") + fmt(k) + " pi: " + pair(c.per_x_cycle, c.per_y_cycle);
+  }
+  res.note(side + " phase sweep (exact, reading C, phi_y = k pi): " + summary + " — the paper's " +
+           pair(px, py) + " at " + std::to_string(same) + " of " + std::to_string(n) + " phases");
+  summary = "reading C at phi_y = " + summary + " (" + std::to_string(same) + " of " +
+            std::to_string(n) + " phases give the paper's " + pair(px, py) + ")";
+  return rows;
+}
+
 } // namespace
 
 int reproduce_fig7(const ReproOptions& options) {
@@ -111,10 +149,15 @@ int reproduce_fig7(const ReproOptions& options) {
       "and three' and 'two and four'.",
       options);
   const double alpha = 1000.0;
+  std::string left_sweep, right_sweep;
+  res.extra()["phase_sensitivity"] = {
+      {"left", phase_sweep(res, "left", "fig7_left.toml", 2, 3, left_sweep)},
+      {"right", phase_sweep(res, "right", "fig7_right.toml", 2, 4, right_sweep)}};
   res.assumption("phases", {{"phi_x", 0.0}, {"phi_y", 0.0}},
                  "Not in the caption; zero as in Section 5.3 (PHYSICS.md item 10).",
-                 "Not swept here; the stop count per period is a property of the steady orbit "
-                 "and may change with the phases.");
+                 "Swept with the exact model (phi_x = 0; with unequal frequencies phi_y alone "
+                 "spans the steady orbits; results.json phase_sensitivity). Left: " +
+                     left_sweep + ". Right: " + right_sweep + ".");
   res.assumption("zeta in the caption", "xi = 0.5",
                  "The captions of Figs. 6-7 write zeta for the xi of Eqs. (10)-(12).",
                  "Reading it as the damping ratio would mean xi = 1: a different scene.");
