@@ -40,6 +40,26 @@ TEST(PaperReading, StopsPerAxisCycleFig7) {
   }
 }
 
+TEST(PaperReading, UnstatedPhasesOfFig7DoNotChangeItsCounts) {
+  // Item 10 (the phases of Fig. 7 are not given; we assume 0): with unequal frequencies a shift
+  // of time changes both phases, so phi_y alone (phi_x = 0) spans the steady orbits. Item 11's
+  // counts must not depend on it for the reproduction's claim to stand: swept at 8 phases.
+  struct Case {
+    double Omega_y, per_x, per_y;
+  };
+  for (Case c : {Case{0.2, 2, 3}, Case{0.15, 2, 4}}) {
+    for (int k = 0; k < 8; ++k) {
+      Scene s = fig7(c.Omega_y);
+      s.forcing.y = AxisForcing::harmonic(0.3, c.Omega_y, k * std::numbers::pi / 4);
+      const Solution sol = solve(s, {});
+      ASSERT_TRUE(sol.ok()) << sol.message;
+      const Analysis an = analyse(s, sol);
+      EXPECT_NEAR(an.stops_per_x_cycle, c.per_x, 1e-12) << "Omega_y " << c.Omega_y << " k " << k;
+      EXPECT_NEAR(an.stops_per_y_cycle, c.per_y, 1e-12) << "Omega_y " << c.Omega_y << " k " << k;
+    }
+  }
+}
+
 TEST(PaperReading, SmoothModelNeverStopsExactly) {
   // Item 9: Xia's model is smooth, so after the mass first moves its speed is never exactly 0;
   // a "stop" needs a threshold, and what it counts depends on it (the stick fraction of Fig. 6
