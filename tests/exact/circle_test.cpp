@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "coulomb2d/exact_model.hpp"
 #include "coulomb2d/solve.hpp"
 #include "helpers.hpp"
 
@@ -45,6 +46,32 @@ TEST(Circle, EventSolverSettlesOnTheExactCircle) {
     // 1e-9 (issue 3): the transient has decayed below it and the solver runs at rtol 1e-12
     EXPECT_LT(e, 1e-9);
     EXPECT_TRUE(sol.stick_intervals.empty()); // it never stops on the way (beta > mu_s)
+  }
+}
+
+TEST(Circle, StiffRadauStepsMeetTheClosedForm) {
+  // At rtol 1e-8 the slide is taken almost entirely by Radau IIA steps (mu_k dt > |v|: the
+  // friction direction's relaxation rate mu_k/|v| = 8.5 here); at the default rtol 1e-12 mostly
+  // by rkf78. Both must meet the circle: the stiff path checked against the closed form, not
+  // only against the explicit one.
+  const Scene base = rotating(1.0, 0.4, 0.5, 0.2, 12);
+  const double A = test::circle_radius(1.0, 0.4, 0.5, 0.2);
+  for (const double rtol : {1e-8, 1e-10}) {
+    Scene s = base;
+    s.run.rtol = rtol;
+    exact::EventDiagnostics diag;
+    SolveOptions o; // the last period recorded (in the recorded window stiff steps end on the
+    o.record_from = run_duration(s) - 2 * test::pi / 0.2; // output grid, which caps them)
+    const Solution sol = exact::solve_exact_event(s, o, diag);
+    ASSERT_TRUE(sol.ok()) << sol.message;
+    const double e = radius_error(sol, A, 2 * test::pi / 0.2);
+    const double share =
+        static_cast<double>(diag.stiff_steps) / static_cast<double>(sol.stats.steps);
+    std::printf("[circle/radau] rtol %.0e: max ||q| - A| = %.2e, Radau steps %.0f %% of %lld\n",
+                rtol, e, 100 * share, static_cast<long long>(sol.stats.steps));
+    EXPECT_GT(share, 0.5) << "rtol " << rtol; // (the path under test is the one taken)
+X
+    EXPECT_LT(e, 1e-9) << "rtol " << rtol;
   }
 }
 
