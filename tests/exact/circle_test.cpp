@@ -70,7 +70,8 @@ TEST(Circle, StiffRadauStepsMeetTheClosedForm) {
     std::printf("[circle/radau] rtol %.0e: max ||q| - A| = %.2e, Radau steps %.0f %% of %lld\n",
                 rtol, e, 100 * share, static_cast<long long>(sol.stats.steps));
     EXPECT_GT(share, 0.5) << "rtol " << rtol; // (the path under test is the one taken)
-X
+    // 1e-9 as above; measured 1.1e-10 at rtol 1e-8, 3.3e-12 at 1e-10 (RADAU5's rtol is a
+    // local-error target)
     EXPECT_LT(e, 1e-9) << "rtol " << rtol;
   }
 }
