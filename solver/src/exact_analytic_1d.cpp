@@ -383,32 +383,26 @@ Stop short_slide_stop(const Slide& slide, double a, double b, const Jet& ja, con
   const double s = slide.s;
   double lo = a, hi = b;
   Jet jlo = ja, jhi = jb;
-  bool found = false;
-  for (int j = 1; j <= 16 && !found; ++j) {
-    const double tj = j == 16 ? b : a + (b - a) * j / 16.0;
-    const Jet jj = j == 16 ? jb : slide.at(tj, P);
-    ++calls;
-    if (s * jj.dz > 0.0) {
-      lo = tj;
-      jlo = jj;
-    } else {
-      hi = tj;
-      jhi = jj;
-      found = lo > a;
-      break;
+  // s z' at t moves the end of the bracket on its side: lo where positive, hi where not
+  const auto split = [&](double t, const Jet& j) {
+    if (s * j.dz > 0.0) {
+      lo = t;
+      jlo = j;
+      return true;
     }
+    hi = t;
+    jhi = j;
+    return false;
+  };
+  for (int j = 1; j < 16; ++j) { // up to the first sample at or below 0 (s z'(b) <= 0 is given)
+    const double tj = a + (b - a) * j / 16.0;
+    ++calls;
+    if (!split(tj, slide.at(tj, P))) break;
   }
   for (int k = 0; k < 40 && !(lo > a); ++k) { // the first sample was already at or below 0
     const double tm = a + 0.5 * (hi - a);
-    const Jet jm = slide.at(tm, P);
     ++calls;
-    if (s * jm.dz > 0.0) {
-      lo = tm;
-      jlo = jm;
-    } else {
-      hi = tm;
-      jhi = jm;
-    }
+    split(tm, slide.at(tm, P));
   }
   if (!(lo > a)) return Stop{a, ja.z, ja.G, ja.dG};
   return stop_time(slide, lo, hi, jlo, jhi, P, calls);
