@@ -948,18 +948,14 @@ class Report:
         d = self.doc
         d.heading(2, "Appendix: how this was built", anchor="appendix")
         info = environment(self.build, self.source)
-        d.heading(3, "Compiler and flags", anchor="appendix-compiler", toc=False)
-        d.table(["key", "value"], [[Cell(text=k), Cell(text=v)] for k, v in info["compiler"]],
-                attrs={"data-table": "appendix-compiler"})
-        d.heading(3, "Library versions (Debian packages)", anchor="appendix-packages", toc=False)
-        d.table(["package", "version"], [[Cell(text=k), Cell(text=v)] for k, v in info["packages"]],
-                attrs={"data-table": "appendix-packages"})
-        d.heading(3, "Machine", anchor="appendix-machine", toc=False)
-        d.table(["key", "value"], [[Cell(text=k), Cell(text=v)] for k, v in info["machine"]],
-                attrs={"data-table": "appendix-machine"})
-        d.heading(3, "Revision and date", anchor="appendix-revision", toc=False)
-        d.table(["key", "value"], [[Cell(text=k), Cell(text=v)] for k, v in info["revision"]],
-                attrs={"data-table": "appendix-revision"})
+        for part, title, header in (("compiler", "Compiler and flags", ["key", "value"]),
+                                    ("packages", "Library versions (Debian packages)",
+                                     ["package", "version"]),
+                                    ("machine", "Machine", ["key", "value"]),
+                                    ("revision", "Revision and date", ["key", "value"])):
+            d.heading(3, title, anchor=f"appendix-{part}", toc=False)
+            d.table(header, [[Cell(text=k), Cell(text=v)] for k, v in info[part]],
+                    attrs={"data-table": f"appendix-{part}"})
         d.heading(3, "How to rerun", anchor="appendix-rerun", toc=False)
         d.para("From the repository root (Debian 12, as root), as in the README:")
         d.code("./scripts/main.sh    # install missing packages, build, run every reproduction, write this report\n"

@@ -107,8 +107,9 @@ json phase_sweep(Results& res, const std::string& side, const std::string& file,
                  double py, std::string& summary) {
   json rows = json::array();
   int same = 0, n = 0;
+  const Scene base = with_model(load_scene(res.options(), file), Model::exact);
   for (const double k : {0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75}) {
-    Scene s = with_model(load_scene(res.options(), file), Model::exact);
+    Scene s = base;
     Harmonic h = s.forcing.y.harmonics().at(0);
     h.phi = k * std::numbers::pi;
     s.forcing.y = AxisForcing({h});

@@ -378,6 +378,17 @@ double fit_order(const std::vector<double>& h, const std::vector<double>& err) {
   return den != 0 ? (n * sxy - sx * sy) / den : nan;
 }
 
+namespace {
+// What every row of a sweep says of its run: the solver, how it ended, and what it cost.
+json run_row(const Run& r) {
+  return {{"solver", r.sol.solver},
+          {"status", std::string(to_string(r.sol.status))},
+          {"seconds", r.seconds},
+          {"steps", r.sol.stats.steps},
+          {"rhs_calls", r.sol.stats.rhs_calls}};
+}
+} // namespace
+
 json alpha_sweep(Results& res, const Scene& base, const Run& exact, Model model,
                  const std::vector<double>& alphas, Method method) {
   json rows = json::array();
@@ -386,23 +397,20 @@ json alpha_sweep(Results& res, const Scene& base, const Run& exact, Model model,
     s.run.method = method;
     const Run r = run("alpha " + fmt(alpha), s);
     const Analysis& a = r.an;
-    rows.push_back({{"alpha", alpha},
-                    {"model", std::string(to_string(model))},
-                    {"method", std::string(to_string(method))},
-                    {"solver", r.sol.solver},
-                    {"status", std::string(to_string(r.sol.status))},
-                    {"seconds", r.seconds},
-                    {"steps", r.sol.stats.steps},
-                    {"rhs_calls", r.sol.stats.rhs_calls},
-                    {"max_abs_x", a.max_abs_x},
-                    {"max_abs_y", a.max_abs_y},
-                    {"err_max_abs_x", num(std::abs(a.max_abs_x - exact.an.max_abs_x))},
-                    {"err_max_abs_y", num(std::abs(a.max_abs_y - exact.an.max_abs_y))},
-                    {"stick_fraction", a.stick_fraction},
-                    {"err_stick_fraction", std::abs(a.stick_fraction - exact.an.stick_fraction)},
-                    {"stops_per_period", a.stops_per_period},
-                    {"err_stops", std::abs(a.stops_per_period - exact.an.stops_per_period)},
-                    {"orbit", a.shape.orbit}});
+    json row = run_row(r);
+    row.update({{"alpha", alpha},
+                {"model", std::string(to_string(model))},
+                {"method", std::string(to_string(method))},
+                {"max_abs_x", a.max_abs_x},
+                {"max_abs_y", a.max_abs_y},
+                {"err_max_abs_x", num(std::abs(a.max_abs_x - exact.an.max_abs_x))},
+                {"err_max_abs_y", num(std::abs(a.max_abs_y - exact.an.max_abs_y))},
+                {"stick_fraction", a.stick_fraction},
+                {"err_stick_fraction", std::abs(a.stick_fraction - exact.an.stick_fraction)},
+                {"stops_per_period", a.stops_per_period},
+                {"err_stops", std::abs(a.stops_per_period - exact.an.stops_per_period)},
+                {"orbit", a.shape.orbit}});
+    rows.push_back(std::move(row));
     res.note("alpha sweep " + std::string(to_string(model)) + "/" + std::string(to_string(method)) +
              " alpha " + fmt(alpha) + ": max|x| " + fmt(a.max_abs_x) + " (exact " +
              fmt(exact.an.max_abs_x) + "), stick " + fmt(a.stick_fraction) + " (exact " +
@@ -431,16 +439,13 @@ json step_sweep(const Scene& base, const Run& ref, Method method, const std::str
       for (int k = 0; k < 4; ++k) e2 += (a[k] - b[k]) * (a[k] - b[k]);
       err = std::sqrt(e2);
     }
-    rows.push_back({{param, v},
-                    {"method", std::string(to_string(method))},
-                    {"solver", r.sol.solver},
-                    {"status", std::string(to_string(r.sol.status))},
-                    {"seconds", r.seconds},
-                    {"steps", r.sol.stats.steps},
-                    {"rhs_calls", r.sol.stats.rhs_calls},
-                    {"err_final_state", num(err)},
-                    {"err_max_abs_x", num(std::abs(r.an.max_abs_x - ref.an.max_abs_x))},
-                    {"err_max_abs_y", num(std::abs(r.an.max_abs_y - ref.an.max_abs_y))}});
+    json row = run_row(r);
+    row.update({{param, v},
+                {"method", std::string(to_string(method))},
+                {"err_final_state", num(err)},
+                {"err_max_abs_x", num(std::abs(r.an.max_abs_x - ref.an.max_abs_x))},
+                {"err_max_abs_y", num(std::abs(r.an.max_abs_y - ref.an.max_abs_y))}});
+    rows.push_back(std::move(row));
   }
   return rows;
 }
