@@ -2,7 +2,8 @@
 // Radau IIA of order 5 for a 4-dimensional system y' = f(y, t): the algorithm of Hairer and
 // Wanner's RADAU5 (Solving Ordinary Differential Equations II, 2nd ed., Sec. IV.8): three
 // collocation stages at c = (4 - sqrt 6)/10, (4 + sqrt 6)/10, 1; the simplified Newton iteration
-// on the stage system transformed by T (one real and one complex 4x4 LU per step); the starting
+// on the stage system transformed by T (one real and one complex 4x4 LU per step, or for a
+// second-order system's Jacobian 2x2 Schur-complement solves); the starting
 // values from the previous step's collocation polynomial; the embedded error estimate
 // (I - h gamma0 J)^-1 [f(y0) + (d1 Z1 + d2 Z2 + d3 Z3)/h] of ESTRAD; the tolerance transformation
 // rtol -> 0.1 rtol^(2/3); Gustafsson's predictive step-size controller. Internal to solver/src
@@ -35,6 +36,7 @@ struct Cx {
     return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
   }
   friend constexpr Cx operator-(Cx a, Cx b) { return {a.re - b.re, a.im - b.im}; }
+  friend constexpr Cx operator+(Cx a, Cx b) { return {a.re + b.re, a.im + b.im}; }
   constexpr Cx& operator*=(Cx b) { return *this = *this * b; }
   constexpr Cx& operator-=(Cx b) { return *this = *this - b; }
   constexpr Cx& operator+=(Cx b) {
@@ -49,7 +51,7 @@ struct Cx {
 /// Dense LU with partial pivoting of a 4x4 matrix (real or complex).
 template <class T> class Lu4 {
 public:
-  T a[4][4];
+  T a[4][4]{};
   bool factor() {
     for (int i = 0; i < 4; ++i) piv_[i] = i;
     for (int k = 0; k < 4; ++k) {
@@ -92,7 +94,58 @@ private:
     return {z.re / n, -z.im / n};
   }
   int piv_[4] = {0, 1, 2, 3};
-  T inv_[4];
+  T inv_[4]{};
+};
+
+/// The same solve for a second-order system's matrix g I - J with J = [[0, I], [K, D]] (y = (q,
+/// v), q' = v: the exact model's slides, whatever its forces): by the Schur complement on the
+/// velocity block, x_q = (b_q + x_v)/g and (g I - D - K/g) x_v = b_v + K b_q/g, a 2x2 solve
+/// (Cramer's rule) instead of the 4x4 LU. The Schur complement is well conditioned when g I - J is.
+template <class T> class SecondOrderSolve {
+public:
+  /// false when g I - J is singular (to round-off)
+  bool factor(T g, const Mat4& J) {
+    g_inv_ = reciprocal(g);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        k_[i][j] = T(J[2 + i][j]);
+        m_[i][j] = T(-J[2 + i][2 + j]) - k_[i][j] * g_inv_;
+      }
+    m_[0][0] += g;
+    m_[1][1] += g;
+    const T det = m_[0][0] * m_[1][1] - m_[0][1] * m_[1][0];
+    if (det == T(0)) return false;
+    det_inv_ = reciprocal(det);
+    return true;
+  }
+  void solve(T b[4]) const {
+    const T bq0 = b[0] * g_inv_, bq1 = b[1] * g_inv_;
+    T r0 = b[2], r1 = b[3];
+    r0 += k_[0][0] * bq0;
+    r0 += k_[0][1] * bq1;
+    r1 += k_[1][0] * bq0;
+    r1 += k_[1][1] * bq1;
+    const T v0 = (m_[1][1] * r0 - m_[0][1] * r1) * det_inv_;
+    const T v1 = (m_[0][0] * r1 - m_[1][0] * r0) * det_inv_;
+    b[0] = bq0 + v0 * g_inv_;
+    b[1] = bq1 + v1 * g_inv_;
+    b[2] = v0;
+    b[3] = v1;
+  }
+  /// J = [[0, I], [K, D]] exactly (the entries a second-order system's Jacobian sets)
+  static bool applies(const Mat4& J) {
+    return J[0][0] == 0.0 && J[0][1] == 0.0 && J[1][0] == 0.0 && J[1][1] == 0.0 && J[0][2] == 1.0 &&
+           J[0][3] == 0.0 && J[1][2] == 0.0 && J[1][3] == 1.0;
+  }
+
+private:
+  static double reciprocal(double x) { return 1.0 / x; }
+  static Cx reciprocal(Cx z) {
+    const double n = z.re * z.re + z.im * z.im;
+    return {z.re / n, -z.im / n};
+  }
+  T g_inv_{}, det_inv_{};
+  T k_[2][2]{}, m_[2][2]{};
 };
 
 struct RadauStats {
@@ -138,17 +191,9 @@ public:
     if (!(reuse_ && h == h_lu_)) {
       Mat4 J;
       jac_(y, t, h, f0, J);
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-          e1_.a[i][j] = -J[i][j];
-          e2_.a[i][j] = -J[i][j];
-        }
-      for (int i = 0; i < 4; ++i) {
-        e1_.a[i][i] += fac1;
-        e2_.a[i][i] += Cx(alphn, betan);
-      }
       ++stats_->decompositions;
-      if (!e1_.factor() || !e2_.factor()) {
+      second_order_ = SecondOrderSolve<double>::applies(J);
+      if (!factor(J, fac1, Cx(alphn, betan))) {
         reuse_ = false;
         h_next = 0.5 * h;
         return false;
@@ -156,8 +201,6 @@ public:
       h_lu_ = h;
     }
     reuse_ = false;
-    const Lu4<double>& e1 = e1_;
-    const Lu4<Cx>& e2 = e2_;
     Vec4 inv_scal; // 1 / (atol + rtol |y|)
     for (int i = 0; i < 4; ++i) inv_scal[i] = 1.0 / (atol_ + rtol_ * std::abs(y[i]));
 
@@ -203,8 +246,8 @@ public:
         r1[i] = b1 - w1[i] * fac1;
         r2[i] = {b2 - w2[i] * alphn + w3[i] * betan, b3 - w3[i] * alphn - w2[i] * betan};
       }
-      e1.solve(r1);
-      e2.solve(r2);
+      solve(r1);
+      solve(r2);
       ++newt;
       double dyno = 0.0;
       for (int i = 0; i < 4; ++i) {
@@ -254,7 +297,7 @@ public:
       g[i] = (d1 * z1[i] + d2 * z2[i] + d3 * z3[i]) / h;
       e[i] = g[i] + f0[i];
     }
-    e1.solve(e);
+    solve(e);
     double err = scaled_norm(e, inv_scal);
     if (err >= 1.0 && (first_ || reject_)) {
       Vec4 x, fx;
@@ -262,7 +305,7 @@ public:
       f_(x, fx, t);
       ++stats_->rhs_calls;
       for (int i = 0; i < 4; ++i) e[i] = fx[i] + g[i];
-      e1.solve(e);
+      solve(e);
       err = scaled_norm(e, inv_scal);
     }
     const double fac = std::min(safety, safety * (1 + 2 * max_newton) / (newt + 2 * max_newton));
@@ -308,6 +351,23 @@ public:
   }
 
 private:
+  // The real matrix fac1 I - J and the complex (alphn + i betan) I - J, factored.
+  bool factor(const Mat4& J, double fac1, Cx g2) {
+    if (second_order_) return s1_.factor(fac1, J) && s2_.factor(g2, J);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        e1_.a[i][j] = -J[i][j];
+        e2_.a[i][j] = -J[i][j];
+      }
+    for (int i = 0; i < 4; ++i) {
+      e1_.a[i][i] += fac1;
+      e2_.a[i][i] += g2;
+    }
+    return e1_.factor() && e2_.factor();
+  }
+  void solve(double b[4]) const { second_order_ ? s1_.solve(b) : e1_.solve(b); }
+  void solve(Cx b[4]) const { second_order_ ? s2_.solve(b) : e2_.solve(b); }
+
   bool fail() {
     reject_ = true;
     return false;
@@ -357,6 +417,9 @@ private:
   Vec4 cont_[4]{};
   Lu4<double> e1_;
   Lu4<Cx> e2_;
+  SecondOrderSolve<double> s1_;
+  SecondOrderSolve<Cx> s2_;
+  bool second_order_ = false;
   double h_lu_ = 0.0;
   bool reuse_ = false;
 };

@@ -2,6 +2,7 @@
 // on problems with closed-form solutions: a non-stiff pair of harmonic oscillators (the error
 // follows the tolerance) and a stiff Prothero-Robinson problem (the step is not limited by the
 // stiffness, the answer is the smooth solution).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -12,9 +13,12 @@
 
 namespace {
 
+using coulomb2d::detail::Cx;
+using coulomb2d::detail::Lu4;
 using coulomb2d::detail::Mat4;
 using coulomb2d::detail::Radau5;
 using coulomb2d::detail::RadauStats;
+using coulomb2d::detail::SecondOrderSolve;
 using coulomb2d::detail::Vec4;
 
 struct Integration {
@@ -102,6 +106,54 @@ TEST(Radau5, StiffProtheroRobinsonTakesTheSmoothSolutionsSteps) {
     // the steps resolve sin 2t, not 1/|lambda|
     EXPECT_LT(run.steps, 2500) << "rtol " << rtol;
   }
+}
+
+// The 2x2 Schur-complement solve of a second-order system's g I - J against the 4x4 LU, for a
+// real and a complex g (the two matrices of a Radau step) over step sizes from stiff to large.
+TEST(Radau5, SecondOrderSolveMeetsTheLu) {
+  Mat4 J{};
+  J[0][2] = J[1][3] = 1.0;
+  J[2][0] = -1.0;
+  J[2][1] = 0.3;
+  J[3][0] = -0.2;
+  J[3][1] = -4.0;
+  J[2][2] = -7.5;
+  J[2][3] = J[3][2] = 2.25;
+  J[3][3] = -1.5;
+  ASSERT_TRUE(SecondOrderSolve<double>::applies(J));
+  for (double h : {1e-6, 1e-3, 0.1, 1.0, 30.0}) {
+    const double g1 = 3.6378342527444957 / h; // RADAU5's real eigenvalue over h
+    const Cx g2{2.6810828736277521 / h, 3.0504301992474105 / h};
+    Lu4<double> lu1;
+    Lu4<Cx> lu2;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        lu1.a[i][j] = -J[i][j];
+        lu2.a[i][j] = -J[i][j];
+      }
+    for (int i = 0; i < 4; ++i) {
+      lu1.a[i][i] += g1;
+      lu2.a[i][i] += g2;
+    }
+    SecondOrderSolve<double> s1;
+    SecondOrderSolve<Cx> s2;
+    ASSERT_TRUE(lu1.factor() && lu2.factor() && s1.factor(g1, J) && s2.factor(g2, J));
+    double a[4] = {1.0, -2.0, 0.5, 3.0}, b[4] = {1.0, -2.0, 0.5, 3.0};
+    Cx c[4] = {{1.0, 0.5}, {-2.0, 0.0}, {0.5, -1.0}, {3.0, 2.0}}, d[4] = {c[0], c[1], c[2], c[3]};
+    lu1.solve(a);
+    s1.solve(b);
+    lu2.solve(c);
+    s2.solve(d);
+    double scale = 0.0;
+    for (int i = 0; i < 4; ++i) scale = std::max({scale, std::abs(a[i]), std::abs(c[i].re)});
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(a[i], b[i], 1e-14 * scale) << "h " << h << " i " << i;
+      EXPECT_NEAR(c[i].re, d[i].re, 1e-14 * scale) << "h " << h << " i " << i;
+      EXPECT_NEAR(c[i].im, d[i].im, 1e-14 * scale) << "h " << h << " i " << i;
+    }
+  }
+  J[0][3] = 0.1; // not a second-order system's Jacobian: the 4x4 LU
+  EXPECT_FALSE(SecondOrderSolve<double>::applies(J));
 }
 
 } // namespace
