@@ -155,8 +155,9 @@ struct RadauStats {
 };
 
 /// F: void(const Vec4& y, Vec4& f, double t).
-/// Jac: void(const Vec4& y, double t, double h, const Vec4& f, Mat4& J), with f = f(y, t) and h
-/// the step being attempted (for a Jacobian that needs a speed scale at rest).
+/// Jac: void(const Vec4& y, double t, double h, const Vec4& f, Mat4& J): J at (y, t), with f the
+/// right-hand side at the step start (f(y, t) when the step has no prediction, which includes a
+/// start from rest: the one case where SlipJacobian uses f) and h the step being attempted.
 template <class F, class Jac> class Radau5 {
 public:
   Radau5(F f, Jac jac, double rtol, double atol, RadauStats& stats)
@@ -186,27 +187,13 @@ public:
   /// The same with f0 = f(y, t) given.
   bool try_step(const Vec4& y, double t, const Vec4& f0, Vec4& y1, double h, double& h_next) {
     const double fac1 = u1 / h, alphn = alpha / h, betan = beta / h;
-    // RADAU5's reuse: the previous step's matrices when h is unchanged and its Newton iteration
-    // contracted fast (theta <= 1e-3); else a fresh Jacobian and two LUs.
-    if (!(reuse_ && h == h_lu_)) {
-      Mat4 J;
-      jac_(y, t, h, f0, J);
-      ++stats_->decompositions;
-      second_order_ = SecondOrderSolve<double>::applies(J);
-      if (!factor(J, fac1, Cx(alphn, betan))) {
-        reuse_ = false;
-        h_next = 0.5 * h;
-        return false;
-      }
-      h_lu_ = h;
-    }
-    reuse_ = false;
     Vec4 inv_scal; // 1 / (atol + rtol |y|)
     for (int i = 0; i < 4; ++i) inv_scal[i] = 1.0 / (atol_ + rtol_ * std::abs(y[i]));
 
     // Starting values: the collocation polynomial of the previous step, else zero.
     Vec4 z1{}, z2{}, z3{}, w1{}, w2{}, w3{}; // Z (stage increments) and W = T^-1 Z
-    if (have_cont_ && t == t_cont_) {
+    const bool predicted = have_cont_ && t == t_cont_;
+    if (predicted) {
       const double c3q = h / h_cont_, c1q = c1 * c3q, c2q = c2 * c3q;
       for (int i = 0; i < 4; ++i) {
         const double k1 = cont_[1][i], k2 = cont_[2][i], k3 = cont_[3][i];
@@ -218,6 +205,30 @@ public:
         w3[i] = ti31 * z1[i] + ti32 * z2[i] + ti33 * z3[i];
       }
     }
+    // RADAU5's reuse: the previous step's matrices when h is unchanged and its Newton iteration
+    // contracted fast (theta <= 1e-3); else a fresh Jacobian and two LUs. The Jacobian is taken
+    // at the predicted second stage (t + c2 h) when there is a prediction, else at the step
+    // start: the simplified Newton iteration contracts with the distance between the Jacobian
+    // used and the stages' ones, and a slide's friction direction turns along the step.
+    if (!(reuse_ && h == h_lu_)) {
+      Mat4 J;
+      if (predicted) {
+        Vec4 y2;
+        for (int i = 0; i < 4; ++i) y2[i] = y[i] + z2[i];
+        jac_(y2, t + c2 * h, h, f0, J);
+      } else {
+        jac_(y, t, h, f0, J);
+      }
+      ++stats_->decompositions;
+      second_order_ = SecondOrderSolve<double>::applies(J);
+      if (!factor(J, fac1, Cx(alphn, betan))) {
+        reuse_ = false;
+        h_next = 0.5 * h;
+        return false;
+      }
+      h_lu_ = h;
+    }
+    reuse_ = false;
 
     // The simplified Newton iteration (RADAU5's convergence monitor: theta, faccon).
     double faccon = std::pow(std::max(faccon_, eps), 0.8);
