@@ -5,8 +5,9 @@
 // on the stage system transformed by T (one real and one complex 4x4 LU per step, or for a
 // second-order system's Jacobian 2x2 Schur-complement solves); the starting
 // values from the previous step's collocation polynomial; the embedded error estimate
-// (I - h gamma0 J)^-1 [f(y0) + (d1 Z1 + d2 Z2 + d3 Z3)/h] of ESTRAD; the tolerance transformation
-// rtol -> 0.1 rtol^(2/3); Gustafsson's predictive step-size controller. Internal to solver/src
+// (I - h gamma0 J)^-1 [f(y0) + (d1 Z1 + d2 Z2 + d3 Z3)/h] of ESTRAD; a tolerance transformation
+// (rtol -> 0.2 rtol^(4/5), for a global error proportional to rtol: RADAU5's 0.1 rtol^(2/3) is
+// for the local one); Gustafsson's predictive step-size controller. Internal to solver/src
 // (the exact event solver's stiff slides: exact_event.cpp).
 //
 // Why here: a slide at speed |v| has the friction-direction relaxation rate mu_k/|v| (PHYSICS.md,
@@ -163,7 +164,14 @@ public:
   Radau5(F f, Jac jac, double rtol, double atol, RadauStats& stats)
       : f_(f), jac_(jac), stats_(&stats) {
     const double q = atol / rtol;
-    rtol_ = 0.1 * std::pow(rtol, 2.0 / 3.0);
+    // The tolerance transformation for a global error proportional to rtol. RADAU5's
+    // 0.1 rtol^(2/3) makes the local error proportional to rtol (the order-5 solution's error
+    // against the order-3 estimate: err ~ tol^(6/4)); over a fixed interval the steps number
+    // ~ tol^(-1/4), so the global error goes like tol^(5/4): with 0.1 rtol^(2/3) it grew from
+    // 1.4 to 32 rtol between rtol 1e-4 and 1e-12 on the harmonic test, while the explicit steps'
+    // stays below rtol. tol = 0.2 rtol^(4/5) gives 0.71 ... 0.75 rtol there at every rtol
+    // (1.5 at 1e-12, round-off) (tests/solver/test_radau5.cpp).
+    rtol_ = 0.2 * std::pow(rtol, 0.8);
     atol_ = rtol_ * q;
     fnewt_ = std::max(10.0 * eps / rtol_, std::min(0.03, std::sqrt(rtol_)));
   }

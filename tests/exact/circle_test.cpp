@@ -50,13 +50,14 @@ TEST(Circle, EventSolverSettlesOnTheExactCircle) {
 }
 
 TEST(Circle, StiffRadauStepsMeetTheClosedForm) {
-  // At rtol 1e-8 the slide is taken almost entirely by Radau IIA steps (mu_k dt > |v|: the
-  // friction direction's relaxation rate mu_k/|v| = 8.5 here); at the default rtol 1e-12 mostly
-  // by rkf78. Both must meet the circle: the stiff path checked against the closed form, not
-  // only against the explicit one.
+  // At rtol 1e-7 and 1e-9 the slide is taken almost entirely by Radau IIA steps (mu_k dt > |v|:
+  // the friction direction's relaxation rate mu_k/|v| = 8.5 here); from rtol 1e-10 on (Radau's
+  // steps then fall below |v|/mu_k) and at the default 1e-12 mostly by rkf78. Both must meet
+  // the circle: the stiff path checked against the closed form, not only against the explicit
+  // one.
   const Scene base = rotating(1.0, 0.4, 0.5, 0.2, 12);
   const double A = test::circle_radius(1.0, 0.4, 0.5, 0.2);
-  for (const double rtol : {1e-8, 1e-10}) {
+  for (const double rtol : {1e-7, 1e-9}) {
     Scene s = base;
     s.run.rtol = rtol;
     exact::EventDiagnostics diag;
@@ -70,8 +71,8 @@ TEST(Circle, StiffRadauStepsMeetTheClosedForm) {
     std::printf("[circle/radau] rtol %.0e: max ||q| - A| = %.2e, Radau steps %.0f %% of %lld\n",
                 rtol, e, 100 * share, static_cast<long long>(sol.stats.steps));
     EXPECT_GT(share, 0.5) << "rtol " << rtol; // (the path under test is the one taken)
-    // 1e-9 as above; measured 1.1e-10 at rtol 1e-8, 3.3e-12 at 1e-10 (RADAU5's rtol is a
-    // local-error target)
+    // 1e-9 as above; measured 1.3e-10 at rtol 1e-7, 2.0e-12 at 1e-9 (the orbit attracts: its
+    // error stays below the global error of a conservative problem at the same rtol)
     EXPECT_LT(e, 1e-9) << "rtol " << rtol;
   }
 }

@@ -58,17 +58,20 @@ TEST(Radau5, HarmonicOscillatorsFollowTheTolerance) {
   const double T = 10.0;
   const Vec4 exact{std::cos(T), std::cos(3 * T), -std::sin(T), -3 * std::sin(3 * T)};
   double previous = 1.0;
-  for (double rtol : {1e-6, 1e-8, 1e-10, 1e-12}) {
+  for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) {
     RadauStats stats;
     const Integration run = integrate(f, jac, {1.0, 1.0, 0.0, 0.0}, T, rtol, stats);
     double err = 0.0;
     for (int i = 0; i < 4; ++i) err = std::max(err, std::abs(run.y[i] - exact[i]));
-    std::printf("rtol %.0e: error %.3e in %ld steps (%ld attempts, %ld Newton iterations)\n", rtol,
-                err, run.steps, run.attempts, static_cast<long>(stats.newton_iterations));
-    // The global error over ~5 periods of the fast oscillator, within 100 rtol: RADAU5 controls
-    // the local error (its order-3 estimate against the transformed tolerance 0.1 rtol^(2/3)),
-    // and the global one is the sum over the 170-1600 steps (measured: 3 ... 30 rtol)...
-    EXPECT_LT(err, 100.0 * rtol + 1e-13) << "rtol " << rtol;
+    std::printf("rtol %.0e: error %.3e = %.2f rtol in %ld steps (%ld attempts, %ld Newton "
+                "iterations)\n",
+                rtol, err, err / rtol, run.steps, run.attempts,
+                static_cast<long>(stats.newton_iterations));
+    // The global error over ~5 periods of the fast oscillator is proportional to rtol (the
+    // tolerance transformation 0.2 rtol^(4/5)): measured 0.71 ... 0.75 rtol from 1e-4 to 1e-10,
+    // 1.5 rtol at 1e-12 where the round-off of 3300 steps takes part. RADAU5's 0.1 rtol^(2/3)
+    // gave 1.4 ... 32 rtol and fails this.
+    EXPECT_LT(err, 2.0 * rtol) << "rtol " << rtol;
     // ... and it falls with the tolerance (at 1e-12 round-off takes part: a factor 3 at least).
     EXPECT_LT(err, previous / 3.0) << "rtol " << rtol;
     previous = err;
@@ -102,7 +105,9 @@ TEST(Radau5, StiffProtheroRobinsonTakesTheSmoothSolutionsSteps) {
     double err = 0.0;
     for (int i = 0; i < 4; ++i) err = std::max(err, std::abs(run.y[i] - exact[i]));
     std::printf("rtol %.0e: error %.3e in %ld steps\n", rtol, err, run.steps);
-    EXPECT_LT(err, 100.0 * rtol) << "rtol " << rtol; // (as above; measured 2 ... 33 rtol)
+    // (stiff: the error of the stiff components follows the stage order; measured 0.02 ... 2.7
+    // rtol)
+    EXPECT_LT(err, 100.0 * rtol) << "rtol " << rtol;
     // the steps resolve sin 2t, not 1/|lambda|
     EXPECT_LT(run.steps, 2500) << "rtol " << rtol;
   }
