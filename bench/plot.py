@@ -465,54 +465,67 @@ def floors(cases, fits, out):
                      f"(error {ev['error']:.1e}): **{ratio:.3g}× faster**, {'met' if ratio >= 10 else 'NOT met'} (>= 10×)"
                      if ev else "no event configuration reaches that accuracy"))
     res["analytic1d_vs_event2d"] = f4
-    # 5. issue 3: circle, event at 1e-10 against Moreau reaching 1e-5
-    md += ["", "## 5. Issue 3: circle, the event solver at tol 1e-10 against Moreau–Jean reaching 1e-5", ""]
+    # 5. issue 3: circle, the event solver at 1e-10 against Moreau reaching 1e-5. "At 1e-10" is
+    # read as the error (as issue 6 words the same floor, and as Moreau's "reach 1e-5" is): the
+    # cheapest event run with error <= 1e-10. The run at rtol 1e-10 is printed beside it: on this
+    # attracting orbit the error is far below rtol (rtol 1e-5 already gives < 1e-10).
+    md += ["", "## 5. Issue 3: circle, the event solver at error 1e-10 against Moreau–Jean reaching 1e-5", ""]
     f5 = {}
     sc = [c for c in cases if c["scene"] == "circle"]
-    ev = [c for c in sc if c["key"] == "exact/event" and c["setting"] and math.isclose(c["setting"], 1e-10) and ok(c)]
+    ev_err = cheapest([c for c in sc if c["key"] == "exact/event"], 1e-10)
+    ev_tol = [c for c in sc if c["key"] == "exact/event" and c["setting"] and math.isclose(c["setting"], 1e-10) and ok(c)]
+    ev_tol = ev_tol[0] if ev_tol else None
     mo = cheapest([c for c in sc if c["key"] == "exact/moreau"], 1e-5)
-    if ev:
-        ev = ev[0]
-        mos = sorted([c for c in sc if c["key"] == "exact/moreau" and ok(c) and c["error"] > 0],
-                     key=lambda c: -c["setting"])
-        above = [c for c in mos if c["error"] > 1e-5]
-        if mo and above and above[-1]["setting"] > mo["setting"]:
-            # The cost at error exactly 1e-5, interpolated in log-log between the measured dt that
-            # misses it and the one that reaches it: the grid point alone would overstate what
-            # Moreau-Jean needs (the stricter reading; both are printed).
-            a_, b_ = above[-1], mo
-            w = math.log(1e-5 / a_["error"]) / math.log(b_["error"] / a_["error"])
-            t_mo = math.exp(math.log(a_["cpu_per_period"]) + w * (math.log(b_["cpu_per_period"])
-                                                                 - math.log(a_["cpu_per_period"])))
-            dt_mo = math.exp(math.log(a_["setting"]) + w * (math.log(b_["setting"]) - math.log(a_["setting"])))
-            ratio = t_mo / ev["cpu_per_period"]
-            how = (f"interpolated in log-log between the measured `{a_['name'].split('/scene')[0]}` (error "
-                   f"{a_['error']:.1e}, {fmt_time(a_['cpu_per_period'])}) and `{b_['name'].split('/scene')[0]}` "
-                   f"(error {b_['error']:.1e}, {fmt_time(b_['cpu_per_period'])}): dt = {dt_mo:.2e}; against the "
-                   f"measured grid point {b_['setting']:g} the ratio would be "
-                   f"{b_['cpu_per_period'] / ev['cpu_per_period']:.3g}")
-        elif mo:
-            ratio = mo["cpu_per_period"] / ev["cpu_per_period"]
-            how = f"`{mo['name'].split('/scene')[0]}` (error {mo['error']:.1e}) measured"
-            t_mo = mo["cpu_per_period"]
-        else:  # extrapolate with the fitted order from the smallest measured dt
-            mos = sorted([c for c in sc if c["key"] == "exact/moreau" and ok(c)], key=lambda c: c["setting"])
-            p = fit_slope([c["setting"] for c in mos], [c["error"] for c in mos])
-            if mos and p:
-                c0 = mos[0]
-                dt_need = c0["setting"] * (1e-5 / c0["error"]) ** (1 / p)
-                t_mo = c0["cpu_per_period"] * c0["setting"] / dt_need
-                ratio = t_mo / ev["cpu_per_period"]
-                how = (f"extrapolated: no measured dt reaches 1e-5 (smallest dt {c0['setting']:g}: error "
-                       f"{c0['error']:.1e}); with the fitted order {p:.2f} dt = {dt_need:.2e} is needed, "
-                       f"time ∝ 1/dt")
-            else:
-                ratio, t_mo, how = None, None, "no Moreau measurement"
-        f5 = {"event": ev["name"], "event_time": ev["cpu_per_period"], "event_error": ev["error"],
-              "moreau_time": t_mo, "ratio": ratio, "how": how, "met": ratio is not None and ratio > 100}
-        md.append(f"- event tol 1e-10: {fmt_time(ev['cpu_per_period'])} per period (error {ev['error']:.1e}); "
-                  f"Moreau–Jean at 1e-5: {fmt_time(t_mo)} per period, {how}. "
-                  + (f"Ratio Moreau / event = **{ratio:.3g}** ({'met' if ratio > 100 else 'NOT met'}: > 100)" if ratio else ""))
+    mos = sorted([c for c in sc if c["key"] == "exact/moreau" and ok(c) and c["error"] > 0],
+                 key=lambda c: -c["setting"])
+    above = [c for c in mos if c["error"] > 1e-5]
+    if mo and above and above[-1]["setting"] > mo["setting"]:
+        # The cost at error exactly 1e-5, interpolated in log-log between the measured dt that
+        # misses it and the one that reaches it: the grid point alone would overstate what
+        # Moreau-Jean needs (the stricter reading; both are printed).
+        a_, b_ = above[-1], mo
+        w = math.log(1e-5 / a_["error"]) / math.log(b_["error"] / a_["error"])
+        t_mo = math.exp(math.log(a_["cpu_per_period"]) + w * (math.log(b_["cpu_per_period"])
+                                                             - math.log(a_["cpu_per_period"])))
+        dt_mo = math.exp(math.log(a_["setting"]) + w * (math.log(b_["setting"]) - math.log(a_["setting"])))
+        how = (f"interpolated in log-log between the measured `{a_['name'].split('/scene')[0]}` (error "
+               f"{a_['error']:.1e}, {fmt_time(a_['cpu_per_period'])}) and `{b_['name'].split('/scene')[0]}` "
+               f"(error {b_['error']:.1e}, {fmt_time(b_['cpu_per_period'])}): dt = {dt_mo:.2e}; the "
+               f"measured grid point alone: {fmt_time(b_['cpu_per_period'])}")
+    elif mo:
+        t_mo = mo["cpu_per_period"]
+        how = f"`{mo['name'].split('/scene')[0]}` (error {mo['error']:.1e}) measured"
+    else:  # extrapolate with the fitted order from the smallest measured dt
+        mos = sorted([c for c in sc if c["key"] == "exact/moreau" and ok(c)], key=lambda c: c["setting"])
+        p = fit_slope([c["setting"] for c in mos], [c["error"] for c in mos])
+        if mos and p:
+            c0 = mos[0]
+            dt_need = c0["setting"] * (1e-5 / c0["error"]) ** (1 / p)
+            t_mo = c0["cpu_per_period"] * c0["setting"] / dt_need
+            how = (f"extrapolated: no measured dt reaches 1e-5 (smallest dt {c0['setting']:g}: error "
+                   f"{c0['error']:.1e}); with the fitted order {p:.2f} dt = {dt_need:.2e} is needed, "
+                   f"time ∝ 1/dt")
+        else:
+            t_mo, how = None, "no Moreau measurement"
+    if t_mo is not None:
+        md.append(f"- Moreau–Jean at error 1e-5: {fmt_time(t_mo)} per period, {how}.")
+    ratio = t_mo / ev_err["cpu_per_period"] if (t_mo and ev_err) else None
+    ratio_tol = t_mo / ev_tol["cpu_per_period"] if (t_mo and ev_tol) else None
+    if ev_err:
+        md.append(f"- the event solver at error <= 1e-10: `{ev_err['name'].split('/scene')[0]}`, "
+                  f"{fmt_time(ev_err['cpu_per_period'])} per period (error {ev_err['error']:.1e}). "
+                  + (f"Ratio Moreau / event = **{ratio:.3g}** ({'met' if ratio > 100 else 'NOT met'}: > 100)"
+                     if ratio else ""))
+    if ev_tol:
+        md.append(f"- the event solver at rtol 1e-10 (for comparison): {fmt_time(ev_tol['cpu_per_period'])} per "
+                  f"period (error {ev_tol['error']:.1e})"
+                  + (f": ratio {ratio_tol:.3g}" if ratio_tol else ""))
+    f5 = {"reading": "event at error <= 1e-10 (cheapest run); Moreau at error 1e-5",
+          "event": ev_err and ev_err["name"], "event_time": ev_err and ev_err["cpu_per_period"],
+          "event_error": ev_err and ev_err["error"], "moreau_time": t_mo, "ratio": ratio, "how": how,
+          "met": ratio is not None and ratio > 100,
+          "event_at_rtol_1e-10": ev_tol and {"name": ev_tol["name"], "time": ev_tol["cpu_per_period"],
+                                              "error": ev_tol["error"], "ratio": ratio_tol}}
     res["issue3_circle_event_vs_moreau"] = f5
     # error against alpha: the fitted rates
     md += ["", "## Xia's model: error against alpha (fitted rate of the smallest error over tolerances)", "",
