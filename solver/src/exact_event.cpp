@@ -477,8 +477,10 @@ private:
       // relaxation however smooth the motion (the circle at rtol 1e-10: h = 0.07 with
       // mu_k/|v| = 8.5). A step is stiff when mu_k dt > stiff |v| for the proposed dt; from rest
       // always (the relaxation rate there is ~ mu_k/(|v'| tau)) unless F_in keeps its direction
-      // (a straight start: no perpendicular dynamics). A Radau step costs about 2.5 rkf78 steps
-      // (measured), so it takes over where it is proposed steps above |v|/mu_k.
+      // (a straight start: no perpendicular dynamics). A Radau step cost about 2.5 rkf78 steps
+      // (measured with the 4x4 LU), so it takes over where it is proposed steps above |v|/mu_k;
+      // with the 2x2 solves it is cheaper, but lower thresholds (0.5, 0.3) measured slower on
+      // Figs. 6 and 7-left at the rtol of their 1e-10 runs (faster on the circle at 1e-10).
       const Vec2 dF = sc.forcing.rate(t);
       const bool turning_start = std::abs(cross(e0, dF)) > 1e-12 * norm(dF);
       const Vec2 F_now = acc + sc.system.mu_k * e;

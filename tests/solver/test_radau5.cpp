@@ -150,7 +150,8 @@ TEST(Radau5, SecondOrderSolveMeetsTheLu) {
     lu2.solve(c);
     s2.solve(d);
     double scale = 0.0;
-    for (int i = 0; i < 4; ++i) scale = std::max({scale, std::abs(a[i]), std::abs(c[i].re)});
+    for (int i = 0; i < 4; ++i)
+      scale = std::max({scale, std::abs(a[i]), std::abs(c[i].re), std::abs(c[i].im)});
     for (int i = 0; i < 4; ++i) {
       EXPECT_NEAR(a[i], b[i], 1e-14 * scale) << "h " << h << " i " << i;
       EXPECT_NEAR(c[i].re, d[i].re, 1e-14 * scale) << "h " << h << " i " << i;
