@@ -53,6 +53,13 @@ struct Cx {
 template <class T> class Lu4 {
 public:
   T a[4][4]{};
+  /// a = g I - J, factored (a Radau step's matrices); false when singular
+  bool factor(T g, const Mat4& J) {
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) a[i][j] = T(-J[i][j]);
+    for (int i = 0; i < 4; ++i) a[i][i] += g;
+    return factor();
+  }
   bool factor() {
     for (int i = 0; i < 4; ++i) piv_[i] = i;
     for (int k = 0; k < 4; ++k) {
@@ -373,16 +380,7 @@ private:
   // The real matrix fac1 I - J and the complex (alphn + i betan) I - J, factored.
   bool factor(const Mat4& J, double fac1, Cx g2) {
     if (second_order_) return s1_.factor(fac1, J) && s2_.factor(g2, J);
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        e1_.a[i][j] = -J[i][j];
-        e2_.a[i][j] = -J[i][j];
-      }
-    for (int i = 0; i < 4; ++i) {
-      e1_.a[i][i] += fac1;
-      e2_.a[i][i] += g2;
-    }
-    return e1_.factor() && e2_.factor();
+    return e1_.factor(fac1, J) && e2_.factor(g2, J);
   }
   void solve(double b[4]) const { second_order_ ? s1_.solve(b) : e1_.solve(b); }
   void solve(Cx b[4]) const { second_order_ ? s2_.solve(b) : e2_.solve(b); }

@@ -131,18 +131,9 @@ TEST(Radau5, SecondOrderSolveMeetsTheLu) {
     const Cx g2{2.6810828736277521 / h, 3.0504301992474105 / h};
     Lu4<double> lu1;
     Lu4<Cx> lu2;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        lu1.a[i][j] = -J[i][j];
-        lu2.a[i][j] = -J[i][j];
-      }
-    for (int i = 0; i < 4; ++i) {
-      lu1.a[i][i] += g1;
-      lu2.a[i][i] += g2;
-    }
     SecondOrderSolve<double> s1;
     SecondOrderSolve<Cx> s2;
-    ASSERT_TRUE(lu1.factor() && lu2.factor() && s1.factor(g1, J) && s2.factor(g2, J));
+    ASSERT_TRUE(lu1.factor(g1, J) && lu2.factor(g2, J) && s1.factor(g1, J) && s2.factor(g2, J));
     double a[4] = {1.0, -2.0, 0.5, 3.0}, b[4] = {1.0, -2.0, 0.5, 3.0};
     Cx c[4] = {{1.0, 0.5}, {-2.0, 0.0}, {0.5, -1.0}, {3.0, 2.0}}, d[4] = {c[0], c[1], c[2], c[3]};
     lu1.solve(a);
