@@ -20,7 +20,7 @@ endfunction()
 
 coulomb2d_test_folder(solver)
 coulomb2d_test_folder(scene)
-coulomb2d_test_folder(exact coulomb2d::reference)
+coulomb2d_test_folder(exact coulomb2d::reference GSL::gsl)
 coulomb2d_test_folder(reference coulomb2d::reference)
 coulomb2d_test_folder(extremes coulomb2d::reference)
 coulomb2d_test_folder(forcing)

@@ -175,6 +175,70 @@ bool Recorder::mark(EventKind kind, double t, Vec2 q) {
   return true;
 }
 
+std::optional<StopExtrapolation> extrapolate_stop(const Scene& scene, double t, const State& x) {
+  const System& sy = scene.system;
+  const Vec2 v = velocity(x);
+  const double sp = norm(v);
+  if (!(sp > 0.0)) return std::nullopt;
+  const Vec2 e = v / sp;
+  const Vec2 F_in = input_force(sy, scene.forcing.value(t), position(x), v);
+  const double rate = sy.mu_k - dot(F_in, e); // -ds/dt
+  if (!(rate > 0.0)) return std::nullopt;
+  const double nf = norm(F_in);
+  const Vec2 ep{-e.y, e.x};
+  const double fperp = dot(F_in, ep);
+  const double sin2 = nf > 0.0 ? (fperp / nf) * (fperp / nf) : 0.0;
+  const double w = std::abs(fperp) / sp; // |de/dt|
+  const Vec2 a = F_in - sy.mu_k * e;
+  const double xi = std::max(sy.xi_x, sy.xi_y);
+  const Vec2 dF = scene.forcing.rate(t);
+  const Vec2 dF_in = dF - v - Vec2{sy.xi_x * a.x, sy.xi_y * a.y}; // F_in = F - q - Xi v
+  // The turning: e relaxes towards the line of F_in as ((t* - t)/tau)^(|F_in|/rate), which
+  // changes the rate by |F_in| sin^2/2 over the remaining approach (integrated): a time error
+  // of tau |F_in| sin^2/rate (twice that, as a margin).
+  const double tau1 = sp / rate;
+  const double turn = tau1 * nf * sin2 / rate;
+  // First order: rate changes in time by |rate'| <= |F'| + |v| + xi |a| (through F_in' =
+  // F' - v - Xi a) besides the turning.
+  const double drift = norm(dF) + sp + xi * norm(a);
+  StopExtrapolation r;
+  r.rate = rate;
+  r.tau = tau1;
+  r.error = std::max(turn + tau1 * tau1 * drift / rate,
+                     sp * w * tau1 * tau1 / 2.0 + drift * tau1 * tau1 * tau1 / 6.0);
+  r.q_stop = position(x) + (0.5 * sp * tau1) * e;
+  r.order = 1;
+  if (scene.forcing.harmonic_only()) {
+    // Second order: r1 = d rate/dt = -(F_in'.e + F_in.e'), F_in.e' = fperp^2/|v|, exact; the
+    // neglected term is bounded by tau^3 |rate''|/(6 rate) with |rate''| <= |F_in''| +
+    // 2 |F_in'| w + |F_in| (w^2 + |e''|), |e''| <= (|F_in''| + 2 |F_in'| w)/|F_in| ... bounded
+    // by the same terms, and |F_in''| <= |F''| + |a| + xi (|F_in'| + mu_k w), |F''| <=
+    // sum |beta| Omega^2 per axis.
+    const double fpp = std::hypot(
+        scene.forcing.x.amplitude_bound() * std::pow(scene.forcing.x.max_frequency(), 2),
+        scene.forcing.y.amplitude_bound() * std::pow(scene.forcing.y.max_frequency(), 2));
+    const double r1 = -(dot(dF_in, e) + fperp * fperp / sp);
+    const double ndF = norm(dF_in);
+    const double Fpp = fpp + norm(a) + xi * (ndF + sy.mu_k * w);
+    const double rpp = Fpp + 2.0 * ndF * w + nf * w * w + (Fpp + 2.0 * ndF * w);
+    const double tau2 = tau1 - r1 * tau1 * tau1 / (2.0 * rate);
+    const double err_t = turn + std::abs(r1) * std::abs(tau2 - tau1) * tau1 / rate + // iterate
+                         tau2 * tau2 * tau2 * rpp / (6.0 * rate);
+    const double err_q =
+        sp * w * tau2 * tau2 / 2.0 + rpp * std::pow(tau2, 4) / 24.0 + rate * err_t * err_t / 2.0;
+    const double error2 = std::max(err_t, err_q);
+    if (tau2 > 0.0 && error2 < r.error) {
+      r.tau = tau2;
+      r.error = error2;
+      // the distance along e: s tau - rate tau^2/2 - r1 tau^3/6
+      r.q_stop =
+          position(x) + (sp * tau2 - rate * tau2 * tau2 / 2.0 - r1 * tau2 * tau2 * tau2 / 6.0) * e;
+      r.order = 2;
+    }
+  }
+  return r;
+}
+
 void Recorder::stick(double begin, double end, Vec2 q) {
   if (end > begin) sol_.stick_intervals.push_back({begin, end, q});
 }
@@ -310,8 +374,10 @@ template <class F> double root_on(F&& f, double a, double b, double fa, double f
 enum class SlideEnd { end, stop, failed };
 
 /// The event-driven solver: a slide is a sequence of controlled Runge-Kutta-Fehlberg 7(8) steps
-/// in t, switched to the sigma form (ApproachSystem) when the speed is predicted to reach zero
-/// soon, and back when the speed grows again; a stick phase is a breakaway search.
+/// in t, Radau IIA steps where the friction direction's relaxation makes it stiff; a turning
+/// stop is approached by Radau steps in t (the tail) and extrapolated once that is accurate to
+/// the tolerance, or, when those steps fail, in the sigma form (ApproachSystem) until the speed
+/// vanishes or grows again; a straight stop is a root; a stick phase is a breakaway search.
 class EventSolver {
 public:
   EventSolver(const Scene& scene, const SolveOptions& options, exact::EventDiagnostics* diag)
@@ -444,6 +510,7 @@ private:
     detail::RadauStats radau_stats;
     detail::Radau5<decltype(rhs), decltype(jac)> radau(rhs, jac, rtol_, atol_, radau_stats);
     bool last_stiff = false; // the last accepted step was a Radau step
+    int tail_rejects = 0;    // rejected Radau steps of the approach tail
     v_peak_ = norm(velocity(x));
     while (t < t_end_) {
       const Vec2 v0 = velocity(x);
@@ -457,19 +524,33 @@ private:
       const Vec2 acc{a0[ivx], a0[ivy]};
       const double sdot = dot(acc, e);
       // The approach guard: the speed is predicted to vanish within a few steps while the
-      // direction is not along the line of F_in: the (t* - t)^p terms would make the steps in t
-      // collapse, so the approach continues in sigma. A straight approach (collinear motion, the
-      // angle at round-off, |sin| <= 1e-13) stays in t and its stop is located by the root.
+      // direction is not along the line of F_in. The stop is extrapolated as soon as that is as
+      // accurate as the tolerance asks (exact::extrapolate_stop, error <= atol); until then
+      // Radau steps in t (the tail), each at most tail_fraction of the predicted time to the
+      // stop, where the direction's approach to the line of F_in, ~ (t* - t)^p with
+      // p = |F_in|/rate, is smooth enough for them (p > tail_p); otherwise, or when they fail
+      // (tail_budget rejections in this slide), the approach continues in sigma.
+      // A straight approach (collinear motion, the angle at round-off, |sin| <= 1e-13) stays in
+      // t and its stop is located by the root.
+      double tail_cap = 0.0;
       if (sp > 0.0 && sdot < 0.0 && sp / -sdot < approach_factor * std::max(dt_, h_out_)) {
         const Vec2 F_in = acc + sc.system.mu_k * e;
-        const double nf = norm(F_in);
-        if (std::abs(cross(e, F_in)) > straight * nf) {
-          const SlideEnd r = approach(x, t);
-          if (r != SlideEnd::end || t >= t_end_) return r;
-          continue; // the speed grows again (a sharp turn), or the direction has converged
+        if (std::abs(cross(e, F_in)) > straight * norm(F_in)) {
+          const auto stop = exact::extrapolate_stop(sc, t, x);
+          if (stop && (stop->error <= stop_error_ || sp <= stop_speed_limit()))
+            return stop_at(*stop, x, t);
+          if (stop && norm(F_in) > tail_p * stop->rate && tail_rejects < tail_budget) {
+            tail_cap = tail_fraction * sp / -sdot;
+          } else {
+            const SlideEnd r = approach(x, t);
+            if (r != SlideEnd::end || t >= t_end_) return r;
+            tail_rejects = 0;
+            continue; // the speed grows again (a sharp turn), or the direction has converged
+          }
         }
       }
-      double dt = std::min(dt_, t_end_ - t);
+      const bool in_tail = tail_cap > 0.0;
+      double dt = std::min({dt_, t_end_ - t, in_tail ? tail_cap : dt_});
       State x1;
       double t1 = t;
       // Stiff slides (Radau IIA, radau5.hpp): the friction direction relaxes at the rate
@@ -488,7 +569,8 @@ private:
       // (A switch with hysteresis, explicit steps handing over at mu_k dt > 0.4 |v| with 2.5
       // times their step, was tried: it cycled between rejected steps of both kinds.)
       const bool stiff_step =
-          sp == 0.0 ? turning_start : !straight_now && sc.system.mu_k * dt > stiff * sp;
+          in_tail ||
+          (sp == 0.0 ? turning_start : !straight_now && sc.system.mu_k * dt > stiff * sp);
       bool to_end = dt == t_end_ - t;
       odeint::controlled_step_result res;
       bool on_grid = false; // the stiff step was shortened to end on an output time
@@ -506,12 +588,13 @@ private:
         const bool ok = radau.try_step(x, t, a0, x1, h, dt); // a0 = f(x, t)
         if (ok) t1 = on_grid ? t_grid : t + h;
         res = ok ? odeint::success : odeint::fail;
-        if (diag_ && ok) ++diag_->stiff_steps;
+        if (diag_ && ok) ++(in_tail ? diag_->tail_steps : diag_->stiff_steps);
       } else {
         res = stepper.try_step(sys, x, a0, t1, x1, dt); // a0 = f(x, t): rkf78's first stage
       }
       if (res == odeint::success) last_stiff = stiff_step;
       if (res == odeint::fail) {
+        if (in_tail) ++tail_rejects;
         ++sol_.stats.rejected;
         dt_ = dt;
         if (underflow(t, dt)) return SlideEnd::failed;
@@ -528,6 +611,7 @@ private:
       std::optional<double> t_stop;
       State x_stop{};
       if (stiff_step && dot(velocity(x1), sys.v_ref) <= 0.0) { // a stop in a stiff step: shorter
+        if (in_tail) ++tail_rejects;
         ++sol_.stats.rejected;
         dt_ = 0.5 * (t1 - t);
         if (underflow(t, dt_)) return SlideEnd::failed;
@@ -587,6 +671,24 @@ private:
     return SlideEnd::end;
   }
 
+  // The speed at which an approach ends at its extrapolated stop whatever the estimate: round-off
+  // of the slide's peak speed, or 10 atol (see approach()).
+  double stop_speed_limit() const { return std::max(stop_speed * v_peak_, 10.0 * atol_); }
+
+  // The end of a slide at an extrapolated stop from (x, t): the stop, or the end of the run
+  // when that comes first (x then stays the moving state).
+  SlideEnd stop_at(const exact::StopExtrapolation& stop, State& x, double& t) {
+    if (t + stop.tau >= t_end_) {
+      t = t_end_;
+      return SlideEnd::end;
+    }
+    t += stop.tau;
+    x = make_state(stop.q_stop, {});
+    if (diag_) ++diag_->stops;
+    dt_ = std::max(dt_, h_out_ / 8.0);
+    return SlideEnd::stop;
+  }
+
   // The approach phase in sigma. Ends at a stop (|v| below round-off of the slide's peak speed),
   // when the speed grows again, or at the end of the run.
   SlideEnd approach(State& x, double& t) {
@@ -604,7 +706,7 @@ private:
     // angle to F_in stays O(1e-2)) and the time-error test below can never pass (at rtol 1e-6 an
     // approach on Fig. 6 took 2e7 steps without ending). The stop time is then |v|/rate ~ 10
     // atol/rate from the last step: as accurate as the tolerance asked for.
-    const double s_stop = std::max(stop_speed * v_peak_, 10.0 * atol_);
+    const double s_stop = stop_speed_limit();
     double s_entry = norm(velocity(x));
     if (diag_) ++diag_->approaches;
     const auto to_state = [](const State5& w) { return State{w[1], w[2], w[3], w[4]}; };
@@ -659,30 +761,12 @@ private:
       const Vec2 F_in = exact::input_force(sc.system, sc.forcing.value(t), position(x), v);
       const double rate = sc.system.mu_k - dot(F_in, e); // -d|v|/dt
       s_entry = std::min(s_entry, sp1);
-      if (rate > 0.0) {
-        // The stop by extrapolation once it is exact to 1e-14 in time: the remaining time is
-        // tau = |v|/rate to first order; rate changes by |F_in| sin^2(angle) through the turning
-        // direction (angle to the line of F_in) and by ~tau (|F'| + |v| + xi |a|) in time.
-        const double tau = sp1 / rate;
-        const double nf = norm(F_in);
-        const double sin2 = nf > 0.0 ? std::pow(cross(e, F_in) / nf, 2) : 0.0;
-        const Vec2 a = F_in - sc.system.mu_k * e;
-        const double drift =
-            norm(sc.forcing.rate(t)) + sp1 + std::max(sc.system.xi_x, sc.system.xi_y) * norm(a);
-        const double error = tau * (nf * sin2 + tau * drift) / rate;
-        if (error <= stop_time_error || sp1 <= s_stop) {
-          const double t_star = t + tau;
-          if (t_star > t) rec_.sample(Recorder::slip_sample(sc, t, x, e));
-          if (t_star >= t_end_) {
-            t = t_end_;
-            return SlideEnd::end;
-          }
-          t = t_star;
-          x = make_state(position(x) + (0.5 * sp1 * tau) * e, {});
-          if (diag_) ++diag_->stops;
-          dt_ = std::max(dt_, h_out_ / 8.0);
-          return SlideEnd::stop;
-        }
+      // The stop by extrapolation (exact::extrapolate_stop) once it is as accurate as the
+      // tolerance asks (time and position errors <= atol, at least 1e-14), or at the stop speed.
+      const auto stop = rate > 0.0 ? exact::extrapolate_stop(sc, t, x) : std::nullopt;
+      if (stop && (stop->error <= stop_error_ || sp1 <= s_stop)) {
+        if (stop->tau > 0.0) rec_.sample(Recorder::slip_sample(sc, t, x, e));
+        return stop_at(*stop, x, t);
       }
       if (rec_.records(t)) rec_.sample(Recorder::slip_sample(sc, t, x, e));
       if (rate < 0.0 && sp1 > 2.0 * s_entry) {
@@ -694,11 +778,22 @@ private:
   }
 
   static constexpr double approach_factor = 4.0;
-  static constexpr double stop_speed = 1e-14;      // relative to the slide's peak speed
-  static constexpr double stop_check = 1e-6;       // |v| at a located root: a stop, not a turn
-  static constexpr double stop_time_error = 1e-14; // extrapolated stop: bound of the time error
-  static constexpr double stiff = 1.0;             // mu_k dt / |v| above this: Radau IIA
-  static constexpr double straight = 1e-13;        // |sin(angle(v, F_in))| below: a straight motion
+  // The tail's Radau steps: at most 0.3 of the predicted time to the stop, so that the friction
+  // relaxation rate mu_k/|v| changes within a step by at most 1/0.7 (its simplified Newton
+  // iteration uses one Jacobian); 0.2 and 0.5 measured within 2 % in f calls on Figs. 6, 7-left.
+  static constexpr double tail_fraction = 0.3;
+  static constexpr int tail_budget = 4; // rejected tail steps in a slide before the sigma form
+  // p = |F_in|/rate above which the tail is taken: below 2 the direction's deviation from the
+  // line of F_in, ~ (t* - t)^p, has an unbounded second derivative at the stop, which the
+  // collocation polynomials cannot follow (sigma turns it into an exponential). Measured on
+  // Fig. 8 (p ~ 0.7 at some stops) at rtol 1e-12: 104 700 f calls with 2 (also with 3),
+  // 127 731 without the condition, 110 690 before the tail; 1 ... 3 equal on Figs. 6, 7-left.
+  static constexpr double tail_p = 2.0;
+  static constexpr double stop_speed = 1e-14;       // relative to the slide's peak speed
+  static constexpr double stop_check = 1e-6;        // |v| at a located root: a stop, not a turn
+  static constexpr double stop_error_floor = 1e-14; // extrapolated stop: error bound at least
+  static constexpr double stiff = 1.0;              // mu_k dt / |v| above this: Radau IIA
+  static constexpr double straight = 1e-13; // |sin(angle(v, F_in))| below: a straight motion
 
   const Scene& scene_;
   const SolveOptions& options_;
@@ -708,6 +803,10 @@ private:
   double t_end_, h_out_, rtol_, atol_;
   double dt_ = 0.0;
   double v_peak_ = 0.0;
+  // The extrapolated stop's error bound: the absolute tolerance (t and the state are both
+  // dimensionless), at least stop_error_floor.
+  double stop_error_ = std::max(stop_error_floor, atol_);
+
   Vec2 last_direction_{};
 };
 

@@ -41,11 +41,12 @@ TEST(Energy, BalanceOverEveryPeriodEventSolver) {
     const double P = f.scene.run.periods;
     std::printf(
         "[counts] %-9s T = %.4f: steps/period %.0f (rejected %.0f, stiff %.0f), "
-        "events/period %.2f, time/period %.2f ms; stops %lld, approach steps/stop %.1f\n",
+        "events/period %.2f, time/period %.2f ms; stops %lld, tail + sigma steps/stop %.1f\n",
         f.name, T, static_cast<double>(sol.stats.steps) / P,
         static_cast<double>(sol.stats.rejected) / P, static_cast<double>(diag.stiff_steps) / P,
         static_cast<double>(sol.stats.events) / P, ms / P, static_cast<long long>(diag.stops),
-        diag.stops ? static_cast<double>(diag.approach_steps) / static_cast<double>(diag.stops)
+        diag.stops ? static_cast<double>(diag.tail_steps + diag.approach_steps) /
+                         static_cast<double>(diag.stops)
                    : 0.0);
     double worst = 0.0;
     for (int k = 0; k < static_cast<int>(P); ++k) {

@@ -120,13 +120,34 @@ inline Vec2 unit_or_zero(Vec2 a) {
   return n > 0.0 ? a / n : Vec2{};
 }
 
-/// Diagnostics of the 2-D event solver: the approach phases (in the variable sigma, see
-/// exact_event.cpp), their accepted steps, and the stops they ended in.
+/// A stop extrapolated from a slide state close to it: the speed s = |v| falls at
+/// rate = mu_k - F_in.e (e = v/|v|; PHYSICS.md, exact law), so to first order the stop is
+/// tau = s/rate later, at q + (s tau/2) e. With harmonic forcing (|F''| bounded) also to second
+/// order, with the rate's time derivative r1 exact from the state:
+///   s = rate tau + r1 tau^2/2,  tau ~ s/rate - r1 (s/rate)^2/(2 rate),
+/// and the better of the two is returned. `error` estimates the larger of the time error and the
+/// distance to the true stop from the neglected terms: the turning of e towards the line of F_in
+/// (|F_in| sin^2 of the angle), the rate's next derivative, and the iterate. Checked against an
+/// independent integration of the approach (tests/exact/turning_stop_test.cpp).
+struct StopExtrapolation {
+  double tau = 0.0;   ///< the time to the stop
+  Vec2 q_stop{};      ///< the stop position
+  double error = 0.0; ///< estimated bound of |t* error| and |q* error|
+  double rate = 0.0;  ///< mu_k - F_in.e > 0
+  int order = 1;      ///< 1 or 2
+};
+/// nullopt when v = 0 or the speed is not falling (rate <= 0).
+std::optional<StopExtrapolation> extrapolate_stop(const Scene&, double t, const State& x);
+
+/// Diagnostics of the 2-D event solver: the approach phases in the variable sigma (see
+/// exact_event.cpp) and their accepted steps, the stops (located or extrapolated), the Radau
+/// steps of stiff slides and those of the approach tails in t.
 struct EventDiagnostics {
   std::int64_t approaches = 0;
   std::int64_t approach_steps = 0;
   std::int64_t stops = 0;
   std::int64_t stiff_steps = 0; ///< Radau IIA steps (stiff slides: radau5.hpp)
+  std::int64_t tail_steps = 0;  ///< Radau IIA steps of the approach to a turning stop, in t
 };
 /// solve_exact_event with its diagnostics.
 Solution solve_exact_event(const Scene&, const SolveOptions&, EventDiagnostics&);
