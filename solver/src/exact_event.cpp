@@ -620,7 +620,7 @@ private:
       if (dot(velocity(x1), sys.v_ref) <= 0.0) {
         const auto phi = [&](double tau) {
           State y;
-          single.do_step(sys, x, t, y, tau);
+          single.do_step(sys, x, a0, t, y, tau); // a0 = f(x, t)
           return dot(velocity(y), sys.v_ref);
         };
         const double h1 = t1 - t;
@@ -628,7 +628,7 @@ private:
         const double f0 = sp > 0.0 ? sp * sp : 0.0;
         double tau = h1;
         if (f0 > 0.0 && f1 <= 0.0) tau = root_on(phi, 0.0, h1, f0, f1);
-        single.do_step(sys, x, t, x_stop, tau);
+        single.do_step(sys, x, a0, t, x_stop, tau);
         if (f0 > 0.0 && f1 <= 0.0 && norm(velocity(x_stop)) <= stop_check * v_peak_) {
           t_stop = t + tau;
           if (diag_) ++diag_->stops;
@@ -647,7 +647,7 @@ private:
       for (double k = k0; !stiff_step && k * h_out_ < t_last; k += 1.0) { // (stiff steps: on_grid)
         const double tk = k * h_out_;
         State y;
-        single.do_step(sys, x, t, y, tk - t);
+        single.do_step(sys, x, a0, t, y, tk - t); // a0 = f(x, t)
         rec_.sample(Recorder::slip_sample(sc, tk, y, direction_of(velocity(y), e0)));
       }
       if (t_stop) {
