@@ -576,6 +576,13 @@ private:
       bool on_grid = false; // the stiff step was shortened to end on an output time
       if (stiff_step) {
         if (!last_stiff) radau.reset();
+        // While the speed grows, at most growth_fraction |v|/(d|v|/dt) (the counterpart of the
+        // tail's cap): the relaxation rate mu_k/|v| falls within the step, and one Jacobian
+        // serves all stages.
+        if (sp > 0.0 && sdot > 0.0 && dt > growth_fraction * sp / sdot) {
+          dt = growth_fraction * sp / sdot;
+          to_end = false;
+        }
         // In the recorded window a stiff step ends on the output grid (its collocation
         // polynomial is only of order 3: no dense output at the tolerance).
         const double t_grid = next_output(t) * h_out_;
@@ -723,8 +730,13 @@ private:
         continue;
       }
       if (!std::all_of(u1.begin(), u1.end(), [](double a) { return std::isfinite(a); })) {
-        rec_.fail(Status::non_finite, "non-finite state at t = " + std::to_string(t));
-        return SlideEnd::failed;
+        // A step far beyond rkf78's stability (|F_in| dsigma >> 1: the first step of an approach
+        // entered at a small speed) overflows, and its NaN error estimate passes the controller:
+        // a rejected step, halved.
+        ++sol_.stats.rejected;
+        dsigma = 0.5 * (s1 - sigma);
+        if (underflow(t, dsigma * sp)) return SlideEnd::failed;
+        continue;
       }
       if (sys.t_base + u1[0] >= t_end_) { // the run ends inside this step: land on t_end
         const double target = t_end_ - sys.t_base;
@@ -782,6 +794,13 @@ private:
   // relaxation rate mu_k/|v| changes within a step by at most 1/0.7 (its simplified Newton
   // iteration uses one Jacobian); 0.2 and 0.5 measured within 2 % in f calls on Figs. 6, 7-left.
   static constexpr double tail_fraction = 0.3;
+  // A stiff step while the speed grows: at most 0.5 |v|/(d|v|/dt), so |v| grows within it by
+  // about 1.5x (2.25x in the start after a breakaway at |F_in| = mu_s = mu_k, where |v| ~ t^2).
+  // Without it the controller's 8x proposals after an accepted step were rejected by Newton
+  // (steps whose speed grew more than ~2x), 36 % of the stiff attempts on Fig. 7-left.
+  // Measured (f calls): Fig. 7-left rtol 1e-9 33 190 -> 29 910, Fig. 6 rtol 1e-8 19 198 ->
+  // 17 358; 0.3, 0.4 alike, 0.8 and 1.2 between.
+  static constexpr double growth_fraction = 0.5;
   static constexpr int tail_budget = 4; // rejected tail steps in a slide before the sigma form
   // p = |F_in|/rate above which the tail is taken: below 2 the direction's deviation from the
   // line of F_in, ~ (t* - t)^p, has an unbounded second derivative at the stop, which the
