@@ -314,6 +314,21 @@ def cheapest(cs, target):
     return min(good, key=lambda c: c["cpu_per_period"]) if good else None
 
 
+def cheapest_reliable(cs, target):
+    """The cheapest run that meets the target together with every tighter setting (rtol or dt) of
+    its method and alpha: not a lucky cancellation at one tolerance (the error need not fall
+    monotonically with the tolerance)."""
+    good = []
+    for c in cs:
+        if not (ok(c) and c["error"] <= target and c["setting"] is not None):
+            continue
+        tighter = [d for d in cs if d["key"] == c["key"] and d["alpha"] == c["alpha"]
+                   and d["setting"] is not None and d["setting"] < c["setting"]]
+        if all(ok(d) and d["error"] <= target for d in tighter):
+            good.append(c)
+    return min(good, key=lambda c: c["cpu_per_period"]) if good else None
+
+
 def choose(cases, out):
     scenes = sorted({c["scene"] for c in cases})
     table = {}
@@ -366,6 +381,7 @@ def floors(cases, fits, out):
            "| scene | event at <= 1e-10 | time | best Xia at <= 1e-4 | time | Xia / event | met |",
            "|---|---|---|---|---|---|---|"]
     f1 = {}
+    reliable_rows = []
     for s in scenes:
         sc = [c for c in cases if c["scene"] == s]
         ev = cheapest([c for c in sc if c["key"] == "exact/event"], 1e-10)
@@ -382,6 +398,21 @@ def floors(cases, fits, out):
         md.append(f"| {s} | {ev['name'].split('/scene')[0] if ev else 'none'} | {fmt_time(ev['cpu_per_period']) if ev else '-'} "
                   f"| {xi['name'].split('/scene')[0] if xi else 'none reaches 1e-4'} | {fmt_time(xi['cpu_per_period']) if xi else '-'} "
                   f"| {f'{ratio:.3g}' if ratio else '-'} | {'yes' if met else 'NO'} |")
+        # the same with runs whose tighter tolerances all meet the target as well
+        evr = cheapest_reliable([c for c in sc if c["key"] == "exact/event"], 1e-10)
+        xir = cheapest_reliable([c for c in sc if c["model"] == "xia"], 1e-4)
+        rr = xir["cpu_per_period"] / evr["cpu_per_period"] if evr and xir else None
+        f1[s]["reliable"] = {"event": evr and evr["name"], "event_time": evr and evr["cpu_per_period"],
+                             "xia": xir and xir["name"], "xia_time": xir and xir["cpu_per_period"],
+                             "ratio": rr, "met": bool(evr) and (xir is None or rr > 1)}
+        reliable_rows.append(
+            f"| {s} | {evr['name'].split('/scene')[0] if evr else 'none'} | {fmt_time(evr['cpu_per_period']) if evr else '-'} "
+            f"| {xir['name'].split('/scene')[0] if xir else 'none reaches 1e-4'} | {fmt_time(xir['cpu_per_period']) if xir else '-'} "
+            f"| {f'{rr:.3g}' if rr else '-'} | {'yes' if f1[s]['reliable']['met'] else 'NO'} |")
+    md += ["", "The same with the cheapest run whose every tighter tolerance (same method and alpha) also "
+           "meets the target, so that no single lucky tolerance decides:", "",
+           "| scene | event at <= 1e-10 | time | best Xia at <= 1e-4 | time | Xia / event | met |",
+           "|---|---|---|---|---|---|---|"] + reliable_rows
     res["event_1e-10_faster_than_xia_1e-4"] = f1
     # 2. Moreau order, event reaches 1e-12
     md += ["", "## 2. Moreau–Jean's order and the event solver's floor", "",
