@@ -19,8 +19,12 @@
 // Flags of our own (the rest goes to Google Benchmark):
 //   --grid=full|smoke      the full grid (default) or a thin one that runs in seconds
 // Defaults injected before the user's flags (which override them):
-//   full:  --benchmark_repetitions=2 --benchmark_min_time=0.05 --benchmark_report_aggregates_only
+//   full:  --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true
+//          --benchmark_min_time=0.05 --benchmark_report_aggregates_only
 //   smoke: --benchmark_repetitions=2 --benchmark_min_time=0.001 --benchmark_report_aggregates_only
+// The full grid's repetitions run in random order across all cases, so that the machine's drift
+// over the run (measured: 20 % between the first and the second half) does not land on one side
+// of a comparison: the ratios in the floors compare minima taken over the same stretch of time.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -435,7 +439,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  owned.emplace_back("--benchmark_repetitions=2");
+  owned.emplace_back(smoke ? "--benchmark_repetitions=2" : "--benchmark_repetitions=3");
+  if (!smoke) owned.emplace_back("--benchmark_enable_random_interleaving=true");
   owned.emplace_back(smoke ? "--benchmark_min_time=0.001" : "--benchmark_min_time=0.05");
   owned.emplace_back("--benchmark_report_aggregates_only=true");
   for (auto& s : owned) args.push_back(s.data());

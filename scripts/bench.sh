@@ -1,9 +1,10 @@
 #!/bin/sh
 # The full work-precision run (issue 6): builds work_precision in BUILD (default build), runs the
-# full grid (every scene, method, alpha and tolerance; 2 repetitions, the minimum reported) into
+# full grid (every scene, method, alpha and tolerance; 3 repetitions in random order across the
+# cases, the minimum reported) into
 # BUILD/bench/benchmark.json, then bench/plot.py writes the diagrams, choose.md/choose.json and
 # floors.md/floors.json into BUILD/bench/. Extra arguments go to work_precision (e.g.
-# --benchmark_filter=scene:circle). Takes about 6 minutes (717 cases, 2 repetitions) on 2 shared cores.
+# --benchmark_filter=scene:circle). Takes about 8 minutes (717 cases, 3 repetitions) on 2 shared cores.
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
