@@ -566,8 +566,9 @@ private:
       const bool turning_start = std::abs(cross(e0, dF)) > 1e-12 * norm(dF);
       const Vec2 F_now = acc + sc.system.mu_k * e;
       const bool straight_now = std::abs(cross(e, F_now)) <= straight * norm(F_now);
-      // (A switch with hysteresis, explicit steps handing over at mu_k dt > 0.4 |v| with 2.5
-      // times their step, was tried: it cycled between rejected steps of both kinds.)
+      // (A switch with hysteresis was tried twice: explicit steps handing over at mu_k dt > 0.4 |v|
+      // cycled between rejected steps of both kinds; Radau kept while mu_k dt > 0.1 |v| (after
+      // the growth cap) took 9 ... 50 % fewer f calls but no less time, its calls being dearer.)
       const bool stiff_step =
           in_tail ||
           (sp == 0.0 ? turning_start : !straight_now && sc.system.mu_k * dt > stiff * sp);

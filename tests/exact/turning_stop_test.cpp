@@ -112,7 +112,7 @@ TEST(TurningStop, ExtrapolationErrorEstimateHolds) {
     double worst_ratio = 0.0;
     for (const Point& p : ref.path) {
       const double sp = norm(velocity(p.x));
-      if (sp > 1e-2 || sp < 1e-9) continue; // (below 1e-9 the reference path's own 1e-16 ... )
+      if (sp > 1e-2 || sp < 1e-9) continue; // the speeds at which the solver extrapolates
       const auto est = exact::extrapolate_stop(k.scene, p.t, p.x);
       if (!est || est->error > 1e-6) continue;
       ++checked;
