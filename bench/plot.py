@@ -370,6 +370,13 @@ def choose(cases, out):
 
 
 # ------------------------------------------------------------------------------------------------
+def floor1_row(scene, ev, xi, ratio, met):
+    """A row of floor 1's table: the event run, the Xia run, their time ratio, met."""
+    return (f"| {scene} | {ev['name'].split('/scene')[0] if ev else 'none'} | {fmt_time(ev['cpu_per_period']) if ev else '-'} "
+            f"| {xi['name'].split('/scene')[0] if xi else 'none reaches 1e-4'} | {fmt_time(xi['cpu_per_period']) if xi else '-'} "
+            f"| {f'{ratio:.3g}' if ratio else '-'} | {'yes' if met else 'NO'} |")
+
+
 def floors(cases, fits, out):
     scenes = sorted({c["scene"] for c in cases})
     res = {}
@@ -395,9 +402,7 @@ def floors(cases, fits, out):
             met = ratio > 1
         f1[s] = {"event": ev and ev["name"], "event_time": ev and ev["cpu_per_period"],
                  "xia": xi and xi["name"], "xia_time": xi and xi["cpu_per_period"], "ratio": ratio, "met": met}
-        md.append(f"| {s} | {ev['name'].split('/scene')[0] if ev else 'none'} | {fmt_time(ev['cpu_per_period']) if ev else '-'} "
-                  f"| {xi['name'].split('/scene')[0] if xi else 'none reaches 1e-4'} | {fmt_time(xi['cpu_per_period']) if xi else '-'} "
-                  f"| {f'{ratio:.3g}' if ratio else '-'} | {'yes' if met else 'NO'} |")
+        md.append(floor1_row(s, ev, xi, ratio, met))
         # the same with runs whose tighter tolerances all meet the target as well
         evr = cheapest_reliable([c for c in sc if c["key"] == "exact/event"], 1e-10)
         xir = cheapest_reliable([c for c in sc if c["model"] == "xia"], 1e-4)
@@ -405,10 +410,7 @@ def floors(cases, fits, out):
         f1[s]["reliable"] = {"event": evr and evr["name"], "event_time": evr and evr["cpu_per_period"],
                              "xia": xir and xir["name"], "xia_time": xir and xir["cpu_per_period"],
                              "ratio": rr, "met": bool(evr) and (xir is None or rr > 1)}
-        reliable_rows.append(
-            f"| {s} | {evr['name'].split('/scene')[0] if evr else 'none'} | {fmt_time(evr['cpu_per_period']) if evr else '-'} "
-            f"| {xir['name'].split('/scene')[0] if xir else 'none reaches 1e-4'} | {fmt_time(xir['cpu_per_period']) if xir else '-'} "
-            f"| {f'{rr:.3g}' if rr else '-'} | {'yes' if f1[s]['reliable']['met'] else 'NO'} |")
+        reliable_rows.append(floor1_row(s, evr, xir, rr, f1[s]["reliable"]["met"]))
     md += ["", "The same with the cheapest run whose every tighter tolerance (same method and alpha) also "
            "meets the target, so that no single lucky tolerance decides:", "",
            "| scene | event at <= 1e-10 | time | best Xia at <= 1e-4 | time | Xia / event | met |",

@@ -23,7 +23,7 @@
 //          --benchmark_min_time=0.05 --benchmark_report_aggregates_only
 //   smoke: --benchmark_repetitions=2 --benchmark_min_time=0.001 --benchmark_report_aggregates_only
 // The full grid's repetitions run in random order across all cases, so that the machine's drift
-// over the run (measured: 20 % between the first and the second half) does not land on one side
+// (measured: the same case 20 % apart between runs of the same build) does not land on one side
 // of a comparison: the ratios in the floors compare minima taken over the same stretch of time.
 #include <algorithm>
 #include <cmath>
