@@ -175,7 +175,17 @@ bool Recorder::mark(EventKind kind, double t, Vec2 q) {
   return true;
 }
 
+double forcing_curvature_bound(const Forcing& forcing) {
+  return std::hypot(forcing.x.amplitude_bound() * std::pow(forcing.x.max_frequency(), 2),
+                    forcing.y.amplitude_bound() * std::pow(forcing.y.max_frequency(), 2));
+}
+
 std::optional<StopExtrapolation> extrapolate_stop(const Scene& scene, double t, const State& x) {
+  return extrapolate_stop(scene, t, x, forcing_curvature_bound(scene.forcing));
+}
+
+std::optional<StopExtrapolation> extrapolate_stop(const Scene& scene, double t, const State& x,
+                                                  double curvature_bound) {
   const System& sy = scene.system;
   const Vec2 v = velocity(x);
   const double sp = norm(v);
@@ -213,13 +223,10 @@ std::optional<StopExtrapolation> extrapolate_stop(const Scene& scene, double t, 
     // neglected term is bounded by tau^3 |rate''|/(6 rate) with |rate''| <= |F_in''| +
     // 2 |F_in'| w + |F_in| (w^2 + |e''|), |e''| <= (|F_in''| + 2 |F_in'| w)/|F_in| ... bounded
     // by the same terms, and |F_in''| <= |F''| + |a| + xi (|F_in'| + mu_k w), |F''| <=
-    // sum |beta| Omega^2 per axis.
-    const double fpp = std::hypot(
-        scene.forcing.x.amplitude_bound() * std::pow(scene.forcing.x.max_frequency(), 2),
-        scene.forcing.y.amplitude_bound() * std::pow(scene.forcing.y.max_frequency(), 2));
+    // curvature_bound (forcing_curvature_bound).
     const double r1 = -(dot(dF_in, e) + fperp * fperp / sp);
     const double ndF = norm(dF_in);
-    const double Fpp = fpp + norm(a) + xi * (ndF + sy.mu_k * w);
+    const double Fpp = curvature_bound + norm(a) + xi * (ndF + sy.mu_k * w);
     const double rpp = Fpp + 2.0 * ndF * w + nf * w * w + (Fpp + 2.0 * ndF * w);
     const double tau2 = tau1 - r1 * tau1 * tau1 / (2.0 * rate);
     const double err_t = turn + std::abs(r1) * std::abs(tau2 - tau1) * tau1 / rate + // iterate
@@ -536,7 +543,7 @@ private:
       if (sp > 0.0 && sdot < 0.0 && sp / -sdot < approach_factor * std::max(dt_, h_out_)) {
         const Vec2 F_in = acc + sc.system.mu_k * e;
         if (std::abs(cross(e, F_in)) > straight * norm(F_in)) {
-          const auto stop = exact::extrapolate_stop(sc, t, x);
+          const auto stop = exact::extrapolate_stop(sc, t, x, curvature_bound_);
           if (stop && (stop->error <= stop_error_ || sp <= stop_speed_limit()))
             return stop_at(*stop, x, t);
           if (stop && norm(F_in) > tail_p * stop->rate && tail_rejects < tail_budget) {
@@ -776,7 +783,8 @@ private:
       s_entry = std::min(s_entry, sp1);
       // The stop by extrapolation (exact::extrapolate_stop) once it is as accurate as the
       // tolerance asks (time and position errors <= atol, at least 1e-14), or at the stop speed.
-      const auto stop = rate > 0.0 ? exact::extrapolate_stop(sc, t, x) : std::nullopt;
+      const auto stop =
+          rate > 0.0 ? exact::extrapolate_stop(sc, t, x, curvature_bound_) : std::nullopt;
       if (stop && (stop->error <= stop_error_ || sp1 <= s_stop)) {
         if (stop->tau > 0.0) rec_.sample(Recorder::slip_sample(sc, t, x, e));
         return stop_at(*stop, x, t);
@@ -826,6 +834,7 @@ private:
   // The extrapolated stop's error bound: the absolute tolerance (t and the state are both
   // dimensionless), at least stop_error_floor.
   double stop_error_ = std::max(stop_error_floor, atol_);
+  double curvature_bound_ = exact::forcing_curvature_bound(scene_.forcing); // (of the scene)
 
   Vec2 last_direction_{};
 };

@@ -138,6 +138,13 @@ struct StopExtrapolation {
 };
 /// nullopt when v = 0 or the speed is not falling (rate <= 0).
 std::optional<StopExtrapolation> extrapolate_stop(const Scene&, double t, const State& x);
+/// The same with forcing_curvature_bound(scene.forcing) given: it depends on the scene only,
+/// so a solver that extrapolates at every step computes it once.
+std::optional<StopExtrapolation> extrapolate_stop(const Scene&, double t, const State& x,
+                                                  double curvature_bound);
+/// A bound of |F''(t)| for harmonic forcing: per axis its amplitude bound times its largest
+/// Omega squared (>= sum |beta| Omega^2).
+double forcing_curvature_bound(const Forcing&);
 
 /// Diagnostics of the 2-D event solver: the approach phases in the variable sigma (see
 /// exact_event.cpp) and their accepted steps, the stops (located or extrapolated), the Radau
