@@ -6,12 +6,25 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 
+# What to build (docs/library.md, "Build options"). Everything is on in a checkout of its own;
+# a project that consumes coulomb2d by add_subdirectory gets the libraries alone.
+option(COULOMB2D_BUILD_APP "Build the coulomb2d command" ${PROJECT_IS_TOP_LEVEL})
+option(COULOMB2D_BUILD_TESTS "Build the GoogleTest, CLI, package and Python tests" ${PROJECT_IS_TOP_LEVEL})
+option(COULOMB2D_BUILD_BENCHMARKS "Build the Google Benchmark work-precision runs" ${PROJECT_IS_TOP_LEVEL})
+option(COULOMB2D_BUILD_REPRODUCTIONS "Build the figure reproductions (needs gnuplot)" ${PROJECT_IS_TOP_LEVEL})
+option(COULOMB2D_BUILD_REPORT "Register the report generator's tests" ${PROJECT_IS_TOP_LEVEL})
+option(COULOMB2D_BUILD_PYTHON "Build the Python module (skipped with a message when pybind11 is missing)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(COULOMB2D_INSTALL "Install the libraries, headers, command and CMake package" ${PROJECT_IS_TOP_LEVEL})
+option(COULOMB2D_FUZZ "Build the libFuzzer target (needs clang; a separate build folder)" OFF)
+option(COULOMB2D_BUILD_FUZZ "The same as COULOMB2D_FUZZ" ${COULOMB2D_FUZZ})
 option(COULOMB2D_WERROR "Treat warnings as errors" OFF)
-option(COULOMB2D_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 
 # Warnings on for our code only (third-party headers are included as SYSTEM by their targets).
 add_library(coulomb2d_warnings INTERFACE)
@@ -22,33 +35,52 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(coulomb2d_warnings INTERFACE -Wno-restrict)
 endif()
 
+# The libraries' dependencies: nlohmann_json is public (output.hpp); the others are used inside
+# the libraries only (cmake/coulomb2dConfig.cmake.in says what a consumer still needs).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(GSL REQUIRED)
 find_package(tomlplusplus REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
-find_path(GNUPLOT_IOSTREAM_INCLUDE_DIR gnuplot-iostream.h REQUIRED)
-find_program(GNUPLOT_EXECUTABLE gnuplot REQUIRED)
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# The heavier ones only for what is built: CLI11 (app), GoogleTest (tests), Google Benchmark
+# (bench), gnuplot (reproductions), pybind11 (python), each in its folder.
+if(COULOMB2D_BUILD_TESTS OR COULOMB2D_BUILD_BENCHMARKS OR COULOMB2D_BUILD_REPORT)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter) # the test and plot scripts (stdlib only)
+endif()
+# The command links the reproductions' library (`coulomb2d reproduce`).
+if(COULOMB2D_BUILD_APP AND NOT COULOMB2D_BUILD_REPRODUCTIONS)
+  message(STATUS "coulomb2d: COULOMB2D_BUILD_APP needs the reproductions' library: building it")
+endif()
+if(COULOMB2D_BUILD_TESTS AND NOT COULOMB2D_BUILD_APP)
+  message(STATUS "coulomb2d: the tests need the command: building it (COULOMB2D_BUILD_APP)")
+  set(COULOMB2D_BUILD_APP ON)
+endif()
 
-enable_testing()
+include(Coulomb2dInstall) # coulomb2d_install_library(), the package files
+
+if(COULOMB2D_BUILD_TESTS)
+  enable_testing()
+endif()
 
 add_subdirectory(solver)
 add_subdirectory(reference)
-add_subdirectory(app)
-add_subdirectory(tests)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reproductions/CMakeLists.txt)
+if(COULOMB2D_BUILD_APP OR COULOMB2D_BUILD_REPRODUCTIONS)
   add_subdirectory(reproductions)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(COULOMB2D_BUILD_APP)
+  add_subdirectory(app)
+endif()
+if(COULOMB2D_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(COULOMB2D_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-if(COULOMB2D_FUZZ)
+if(COULOMB2D_BUILD_FUZZ)
   add_subdirectory(fuzz) # a separate clang build: docs/scene-files.md, "Fuzzing"
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
+if(COULOMB2D_BUILD_REPORT AND COULOMB2D_BUILD_TESTS)
   add_subdirectory(report)
 endif()
+
+coulomb2d_install_package()

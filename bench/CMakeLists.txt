@@ -1,5 +1,6 @@
 # Work-precision benchmarks (issue 6): Google Benchmark executable `work_precision`, the plotting
 # script plot.py (stdlib + gnuplot) and the ctest smoke run `bench_smoke` (label benchmark).
+find_package(benchmark REQUIRED)
 add_executable(work_precision work_precision.cpp)
 target_link_libraries(work_precision PRIVATE coulomb2d::solver coulomb2d::reference
                       benchmark::benchmark coulomb2d_warnings)

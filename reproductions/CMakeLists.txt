@@ -12,6 +12,13 @@ target_link_libraries(coulomb2d_repro PUBLIC coulomb2d::solver coulomb2d::refere
 target_compile_definitions(coulomb2d_repro PRIVATE
   COULOMB2D_REPRO_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 
+# The figure executables and their tests (COULOMB2D_BUILD_REPRODUCTIONS); the library above is
+# also built for the command alone. gnuplot renders the figures at run time.
+if(NOT COULOMB2D_BUILD_REPRODUCTIONS)
+  return()
+endif()
+find_program(GNUPLOT_EXECUTABLE gnuplot REQUIRED)
+
 set(repro_figures fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries)
 foreach(fig IN LISTS repro_figures)
   add_executable(${fig} ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)

@@ -1,5 +1,6 @@
 # GoogleTest unit tests, one executable per folder (tests/<area>/*.cpp -> <area>_tests),
 # discovered by ctest at test time so that the build does not run them.
+find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(coulomb2d_test_folder area)
@@ -30,3 +31,4 @@ add_subdirectory(stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
