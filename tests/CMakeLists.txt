@@ -31,4 +31,5 @@ add_subdirectory(stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+add_subdirectory(package) # install into a temporary prefix, build examples/cpp against it
 
