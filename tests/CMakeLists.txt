@@ -32,4 +32,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 add_subdirectory(package) # install into a temporary prefix, build examples/cpp against it
-
+if(TARGET coulomb2d_python)
+  add_subdirectory(python) # pytest of the Python module
+endif()
