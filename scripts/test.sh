@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The test command: install what is missing, build, run every test that CI runs, then the unit
 # tests again under AddressSanitizer + UndefinedBehaviorSanitizer (CMakePresets.json "asan").
-# Labels left out here (run them by hand): slow, stress, fuzz, browser, peer.
+# The default set includes the labels `package` (cmake --install into a temporary prefix, build
+# and run examples/cpp against it, import the installed Python module) and `python` (pytest of
+# the module). Labels left out here (run them by hand): slow, stress, fuzz, browser, peer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
