@@ -5,8 +5,8 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 
 #include "convert.hpp"
@@ -225,19 +225,26 @@ void bind_solve(py::module_& m) {
           py::arg("t"));
 
   // The C++ side of bench/python_overhead.py: `repeats` runs of exactly what _run does without
-  // Python (no argument or result conversion), timed by the steady clock, in seconds.
+  // Python (no argument or result conversion), each timed by the thread's CPU clock (the clock
+  // of Python's time.thread_time()), in seconds: on a shared machine the wall clock would also
+  // count other processes' time slices.
   m.def(
       "_time_run_cpp",
       [](const Scene& scene, int repeats) {
+        const auto cpu = [] {
+          timespec ts{};
+          clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+          return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+        };
         std::vector<double> seconds;
         py::gil_scoped_release nogil;
         for (int k = 0; k < repeats; ++k) {
-          const auto t0 = std::chrono::steady_clock::now();
+          const double t0 = cpu();
           const Solution sol = solve(scene, summary_options(scene));
           const nlohmann::json j = summary_json(scene, sol, analyse(scene, sol), false);
-          const auto t1 = std::chrono::steady_clock::now();
+          const double t1 = cpu();
           if (j.is_null()) throw std::logic_error("no summary");
-          seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+          seconds.push_back(t1 - t0);
         }
         return seconds;
       },
