@@ -9,21 +9,29 @@ include(CMakePackageConfigHelpers)
 set(COULOMB2D_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/coulomb2d CACHE STRING
     "Where coulomb2dConfig.cmake is installed, relative to the prefix")
 
-# The libraries are linked into the Python module (a shared object): position-independent code.
-# -fno-semantic-interposition keeps GCC's inlining of our own functions as without -fPIC.
+# The libraries are linked into the Python module (a shared object): position-independent code
+# when it is built (COULOMB2D_PIC). -fno-semantic-interposition keeps GCC's inlining of our own
+# functions as without -fPIC.
+option(COULOMB2D_PIC "Position-independent code for the libraries (the Python module needs it)"
+       ${COULOMB2D_BUILD_PYTHON})
 function(coulomb2d_pic target)
+  if(NOT COULOMB2D_PIC)
+    return()
+  endif()
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${target} PRIVATE -fno-semantic-interposition)
   endif()
 endfunction()
 
-# coulomb2d_install_library(<target> NAME <name> [HEADERS <dir>])
+# coulomb2d_install_library(<target> NAME <name> [HEADERS <dir>] [DEPENDENCIES <pkg>...])
 # A library of the package: exported as coulomb2d::<name> (give the build tree the same alias:
 # add_library(coulomb2d::<name> ALIAS <target>)), its headers copied from <dir> (the folder that
 # holds coulomb2d/, e.g. ${CMAKE_CURRENT_SOURCE_DIR}/include). Its include directory must be given
 # as $<BUILD_INTERFACE:...> (the installed one is added here). A private dependency that is not
-# header-only (a static library's consumers link it) goes into COULOMB2D_PACKAGE_DEPENDENCIES.
+# header-only (a static library's consumers link it) is named by DEPENDENCIES, as find_package
+# arguments ("GSL", "Eigen3 3.4 NO_MODULE"): the config file finds it for the consumer;
+# link header-only ones as $<BUILD_INTERFACE:...>.
 #   Example (orbits/CMakeLists.txt):
 #     add_library(coulomb2d_orbits ${sources})
 #     add_library(coulomb2d::orbits ALIAS coulomb2d_orbits)
@@ -31,11 +39,14 @@ endfunction()
 #     target_link_libraries(coulomb2d_orbits PUBLIC coulomb2d::solver PRIVATE coulomb2d_warnings)
 #     coulomb2d_install_library(coulomb2d_orbits NAME orbits HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 function(coulomb2d_install_library target)
-  cmake_parse_arguments(arg "" "NAME;HEADERS" "" ${ARGN})
+  cmake_parse_arguments(arg "" "NAME;HEADERS" "DEPENDENCIES" ${ARGN})
   if(NOT arg_NAME)
     message(FATAL_ERROR "coulomb2d_install_library(${target}): NAME is required")
   endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${arg_NAME})
+  if(arg_DEPENDENCIES)
+    set_property(GLOBAL APPEND PROPERTY COULOMB2D_PACKAGE_DEPENDENCIES ${arg_DEPENDENCIES})
+  endif()
   target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   coulomb2d_pic(${target})
   if(NOT COULOMB2D_INSTALL)
@@ -56,13 +67,11 @@ configure_file(${CMAKE_CURRENT_LIST_DIR}/version.hpp.in
                ${PROJECT_BINARY_DIR}/generated/include/coulomb2d/version.hpp @ONLY)
 
 # Dependencies a consumer of the installed package needs (find_dependency in the config file):
-# those of the public headers (nlohmann_json: output.hpp) and, for static libraries, the
-# compiled private ones (their code is linked by the consumer). Header-only private
-# dependencies (Boost, Eigen) are linked as $<BUILD_INTERFACE:...> and never reach a consumer.
-set(COULOMB2D_PACKAGE_DEPENDENCIES "nlohmann_json 3.10" CACHE INTERNAL "")
-if(NOT BUILD_SHARED_LIBS)
-  set(COULOMB2D_PACKAGE_DEPENDENCIES "nlohmann_json 3.10;GSL;tomlplusplus" CACHE INTERNAL "")
-endif()
+# those of the public headers (nlohmann_json: output.hpp) and the compiled private ones, whose
+# code a consumer of the static libraries links (GSL, toml++). Header-only private dependencies
+# (Boost, Eigen) are linked as $<BUILD_INTERFACE:...> and never reach a consumer. A library with
+# another one names it: coulomb2d_install_library(... DEPENDENCIES "Pkg 1.2").
+set_property(GLOBAL PROPERTY COULOMB2D_PACKAGE_DEPENDENCIES "nlohmann_json 3.10" GSL tomlplusplus)
 
 # Writes and installs the package files; called once, at the end of the top-level CMakeLists.
 function(coulomb2d_install_package)
@@ -78,7 +87,9 @@ function(coulomb2d_install_package)
   install(EXPORT coulomb2dTargets NAMESPACE coulomb2d:: DESTINATION ${COULOMB2D_INSTALL_CMAKEDIR}
           COMPONENT coulomb2d_development)
   set(COULOMB2D_FIND_DEPENDENCIES "")
-  foreach(dep IN LISTS COULOMB2D_PACKAGE_DEPENDENCIES)
+  get_property(deps GLOBAL PROPERTY COULOMB2D_PACKAGE_DEPENDENCIES)
+  list(REMOVE_DUPLICATES deps)
+  foreach(dep IN LISTS deps)
     string(APPEND COULOMB2D_FIND_DEPENDENCIES "find_dependency(${dep})\n")
   endforeach()
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/coulomb2dConfig.cmake.in
