@@ -79,7 +79,7 @@ endif()
 if(COULOMB2D_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-if(COULOMB2D_BUILD_FUZZ)
+if(COULOMB2D_BUILD_FUZZ OR COULOMB2D_FUZZ)
   add_subdirectory(fuzz) # a separate clang build: docs/scene-files.md, "Fuzzing"
 endif()
 if(COULOMB2D_BUILD_REPORT AND COULOMB2D_BUILD_TESTS)
