@@ -3,6 +3,7 @@
 file(GLOB solver_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(coulomb2d_solver ${solver_sources})
 add_library(coulomb2d::solver ALIAS coulomb2d_solver)
+target_compile_features(coulomb2d_solver PUBLIC cxx_std_20) # also for consumers of the installed headers
 target_include_directories(coulomb2d_solver PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>) # coulomb2d/version.hpp
