@@ -65,6 +65,7 @@ endif()
 add_subdirectory(solver)
 add_subdirectory(reference)
 if(COULOMB2D_BUILD_APP OR COULOMB2D_BUILD_REPRODUCTIONS)
+  add_subdirectory(outputs) # output folders replaced whole, programs run without a shell
   add_subdirectory(reproductions)
 endif()
 if(COULOMB2D_BUILD_APP)
