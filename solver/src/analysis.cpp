@@ -4,9 +4,11 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <string>
 
 #include "coulomb2d/trajectory.hpp"
 
@@ -199,21 +201,90 @@ OrbitShape classify_orbit(const std::vector<Vec2>& p, double rest_extent) {
   return shape;
 }
 
+std::string_view to_string(WindowKind k) {
+  switch (k) {
+  case WindowKind::last_period:
+    return "last_period";
+  case WindowKind::whole_run:
+    return "whole_run";
+  case WindowKind::short_run:
+    return "short_run";
+  case WindowKind::none:
+    return "none";
+  }
+  return "none";
+}
+
+namespace {
+
+// Every statistic NaN (or empty): what a run that did not finish reports.
+void no_statistics(Analysis& an) {
+  an.window = {nan, nan};
+  an.window_periods = nan;
+  an.steady_residual = nan;
+  an.max_abs_x = an.max_abs_y = nan;
+  an.stops_in_window = an.stops_x_in_window = an.stops_y_in_window = an.events_in_window = nan;
+  an.stops_per_period = an.stops_x_per_period = an.stops_y_per_period = nan;
+  an.events_per_period = an.stops_per_x_cycle = an.stops_per_y_cycle = nan;
+  an.stick_fraction = an.max_friction = an.stick_speed = nan;
+  an.shape = OrbitShape{"", nan, nan, nan, nan};
+}
+
+std::string g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+} // namespace
+
+std::string describe_window(const Scene& scene, const Solution& sol, const Analysis& an) {
+  const std::string w = "[" + g(an.window.begin) + ", " + g(an.window.end) + "]";
+  const std::string T = an.period ? g(*an.period) : "";
+  switch (an.window_kind) {
+  case WindowKind::last_period:
+    return "the last period " + w + " of " + g(an.periods) + " (T = " + T + ")";
+  case WindowKind::whole_run:
+    return "the whole run " + w +
+           ", transient included (no statistics period: give run.period to analyse one)";
+  case WindowKind::short_run:
+    return "all of the " + std::string(sol.t_begin > 0 ? "record " : "run ") + w + ", " +
+           g(an.window_periods) + " of a period T = " + T +
+           ": counts are of this window, per-period numbers and the orbit class are not given";
+  case WindowKind::none:
+    return "none: the run did not finish (" + std::string(to_string(sol.status)) +
+           " at t = " + g(sol.t_end) + " of " + g(run_duration(scene)) +
+           "), so it has no statistics";
+  }
+  return {};
+}
+
 Analysis analyse(const Scene& scene, const Solution& sol) {
   Analysis an;
   an.period = statistics_period(scene);
   const double t1 = sol.t_end;
   const double T = an.period ? *an.period : t1 - sol.t_begin;
-  an.periods = T > 0 ? t1 / T : 0.0;
+  an.periods = an.period && T > 0 ? t1 / T : nan;
+  if (!sol.ok() || sol.samples.size() < 2 || !(T > 0)) {
+    an.window_kind = WindowKind::none;
+    no_statistics(an);
+    return an;
+  }
   an.window = {std::max(sol.t_begin, t1 - T), t1};
   const Interval w = an.window;
   const double W = w.length();
+  // A whole period was recorded when t1 - T >= t_begin (W is then T to round-off).
+  const bool short_run = an.period && t1 - T < sol.t_begin;
+  an.window_kind = !an.period  ? WindowKind::whole_run
+                   : short_run ? WindowKind::short_run
+                               : WindowKind::last_period;
+  an.window_periods = an.period ? W / T : nan;
   // Intervals are searched from one period before the window, so that one which began before it
   // keeps its true beginning and is not counted as a stop of this period.
   const Interval lookback{std::max(sol.t_begin, w.begin - T), w.end};
-  if (sol.samples.size() < 2 || W <= 0) {
-    an.shape.orbit = "rest";
-    an.steady_residual = nan;
+  if (W <= 0) {
+    no_statistics(an);
+    an.window_kind = WindowKind::none;
     return an;
   }
 
@@ -276,22 +347,27 @@ Analysis analyse(const Scene& scene, const Solution& sol) {
     an.stick_x = in_window(below(sol, lookback, speed_x, an.stick_speed, min_len));
     an.stick_y = in_window(below(sol, lookback, speed_y, an.stick_speed, min_len));
   }
-  // Periods in the window: exactly 1 when a whole period was recorded (W = t1 - (t1 - T) is T
-  // only to round-off), less when the run is shorter than a period.
-  const double per = T > 0 && t1 - T < sol.t_begin ? W / T : 1.0;
-  an.stops_per_period = count_begins(whole, w, sol.t_begin) / per;
-  an.stops_x_per_period = count_begins(an.stick_x, w, sol.t_begin) / per;
-  an.stops_y_per_period = count_begins(an.stick_y, w, sol.t_begin) / per;
+  an.stops_in_window = count_begins(whole, w, sol.t_begin);
+  an.stops_x_in_window = count_begins(an.stick_x, w, sol.t_begin);
+  an.stops_y_in_window = count_begins(an.stick_y, w, sol.t_begin);
   double stuck = 0.0;
   for (const Interval& i : whole) stuck += std::min(i.end, w.end) - std::max(i.begin, w.begin);
   an.stick_fraction = stuck / W;
   double events = 0;
   for (const Event& e : sol.events)
     if (e.t >= w.begin && e.t < w.end) ++events;
+  an.events_in_window = events;
+  // Per period: the window is one period (or, without a period, the unit). A shorter window is
+  // not extrapolated: 1 stop in 0.1 period is not 10 stops per period.
+  const double per = an.window_kind == WindowKind::short_run ? nan : 1.0;
+  an.stops_per_period = an.stops_in_window / per;
+  an.stops_x_per_period = an.stops_x_in_window / per;
+  an.stops_y_per_period = an.stops_y_in_window / per;
   an.events_per_period = events / per;
+  if (an.window_kind == WindowKind::short_run) an.shape.orbit.clear();
 
-  // The paper's apparent count (PHYSICS.md item 11): whole-mass stops per forcing cycle of an
-  // axis. A cycle count of 0 (unforced axis) gives NaN.
+  // The paper's apparent count (docs/physics.md, errata 11): whole-mass stops per forcing cycle of
+  // an axis. A cycle count of 0 (unforced axis) gives NaN.
   auto cycles = [&](const AxisForcing& f) {
     const double O = f.max_frequency();
     return O > 0 ? T * O / (2 * std::numbers::pi) : nan;
