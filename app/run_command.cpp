@@ -1,4 +1,8 @@
 // `coulomb2d run SCENE.toml`: simulate a scene, print or write its summary.
+//
+// The order of work: the command line and the scene are checked, the --out folder is checked and
+// its staging folder created (outputs/staged_folder.hpp), and only then the run starts; its files
+// are written into the staging folder, which is swapped in for DIR at the end.
 #include <unistd.h>
 
 #include <cmath>
@@ -6,10 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <optional>
 
 #include "commands.hpp"
 #include "coulomb2d/output.hpp"
+#include "coulomb2d/outputs/staged_folder.hpp"
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/solve.hpp"
 
@@ -23,8 +30,9 @@ struct RunArgs {
   std::string scene;
   std::string model, method;
   std::optional<double> alpha, dt, rtol, atol, periods, duration;
-  std::string out;
+  std::optional<std::string> out; // set (possibly to "") when --out was given
   bool json = false;
+  std::map<std::string, std::string> given; // the numbers as typed, by flag, for messages
 };
 
 // Bad input: print it and return exit code 2.
@@ -33,50 +41,18 @@ int bad(const std::string& what) {
   return 2;
 }
 
-std::optional<std::string> check_positive(const char* flag, const std::optional<double>& v) {
+// The value is echoed as it was typed (--alpha -1e-300, not -0.000000).
+std::optional<std::string> check_positive(const char* flag, const std::optional<double>& v,
+                                          const std::string& given) {
   if (v && !(std::isfinite(*v) && *v > 0))
-    return std::string(flag) + " = " + std::to_string(*v) + ": must be a finite number > 0";
+    return std::string(flag) + " = " + given + ": must be a finite number > 0";
   return std::nullopt;
 }
 
-// --out DIR must be creatable: its parent an existing directory, DIR itself absent or a folder.
-std::optional<std::string> check_out(const std::string& out) {
-  if (out.empty()) return std::nullopt;
-  std::error_code ec;
-  const fs::path dir = fs::absolute(out, ec);
-  if (ec) return "--out " + out + ": " + ec.message();
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    return "--out " + out + ": exists and is not a directory";
-  const fs::path parent = dir.parent_path();
-  if (!fs::is_directory(parent, ec))
-    return "--out " + out + ": the parent folder " + parent.string() + " does not exist";
-  if (::access(parent.c_str(), W_OK) != 0)
-    return "--out " + out + ": the parent folder " + parent.string() + " is not writable";
-  return std::nullopt;
-}
+// ---- the scene and the command-line overrides -------------------------------------------------
 
-// Writes the files into a staging folder beside DIR, then renames it: never half an output.
-void write_out(const std::string& out, const Solution& sol, const nlohmann::json& summary) {
-  const fs::path dir = fs::absolute(out);
-  const fs::path stage = dir.string() + ".partial-" + std::to_string(::getpid());
-  fs::create_directories(stage);
-  write_trajectory_csv(stage / "trajectory.csv", sol);
-  {
-    std::ofstream f(stage / "summary.json");
-    f << summary.dump(2) << '\n';
-    if (!f) throw std::runtime_error("cannot write " + (stage / "summary.json").string());
-  }
-  if (!fs::exists(dir)) {
-    fs::rename(stage, dir);
-    return;
-  }
-  for (const auto& e : fs::directory_iterator(stage))
-    fs::rename(e.path(), dir / e.path().filename());
-  fs::remove(stage);
-}
-
-int run(const RunArgs& a) {
-  Scene scene;
+// Reads the scene and applies the overrides; 0, or the exit code of bad input.
+int load_scene(const RunArgs& a, Scene& scene) {
   try {
     scene = read_scene(a.scene);
   } catch (const SceneError& e) {
@@ -88,7 +64,8 @@ int run(const RunArgs& a) {
                          {"--atol", a.atol},
                          {"--periods", a.periods},
                          {"--duration", a.duration}})
-    if (auto why = check_positive(flag, v)) return bad(a.scene + ": " + *why);
+    if (auto why = check_positive(flag, v, a.given.count(flag) ? a.given.at(flag) : ""))
+      return bad(a.scene + ": " + *why);
   if (!a.model.empty()) {
     if (a.model == "moreau") {
       scene.run.model = Model::exact;
@@ -118,36 +95,118 @@ int run(const RunArgs& a) {
   } catch (const SceneError& e) {
     return bad(std::string(e.what()) + " (after the command-line overrides)");
   }
-  if (auto why = check_out(a.out)) return bad(*why);
+  return 0;
+}
+
+// ---- the output folder ----------------------------------------------------------------------
+
+// `run --out` folders: the manifest's writer; an output of the days before manifests holds only
+// summary.json and trajectory.csv (and may be replaced).
+outputs::FolderRules run_output_rules() {
+  return {"coulomb2d run", [](const fs::path& dir) {
+            std::error_code ec;
+            bool summary = false;
+            for (const auto& e : fs::directory_iterator(dir, ec)) {
+              const std::string name = e.path().filename().string();
+              if (name == "summary.json" && e.is_regular_file(ec))
+                summary = true;
+              else if (name != "trajectory.csv" || !e.is_regular_file(ec))
+                return false;
+            }
+            return summary && !ec;
+          }};
+}
+
+// The trajectory of the run, into the staging folder. (A streaming writer constructed on
+// staging/trajectory.csv before solve() replaces this call.)
+void write_trajectory(const fs::path& staging, const Solution& sol) {
+  write_trajectory_csv(staging / "trajectory.csv", sol);
+}
+
+void write_summary(const fs::path& staging, const nlohmann::json& summary) {
+  const fs::path file = staging / "summary.json";
+  std::ofstream f(file);
+  f << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  f.flush();
+  if (!f) throw std::runtime_error("cannot write " + file.string());
+}
+
+// ---- the human-readable summary -------------------------------------------------------------
+
+void print_human(const Scene& scene, const Solution& sol, const Analysis& an) {
+  const RunSettings& run = scene.run;
+  const bool regularised = run.model != Model::exact;
+  std::cout << scene.title << "\n  model " << to_string(run.model);
+  if (regularised) std::cout << " (alpha " << run.alpha << ")";
+  std::cout << ", method " << to_string(effective_method(run)) << ", solver " << sol.solver << ": "
+            << to_string(sol.status);
+  if (!sol.message.empty()) std::cout << " (" << sol.message << ")";
+  std::cout << "\n  analysed: " << describe_window(scene, sol, an) << '\n';
+  if (an.window_kind == WindowKind::none) return;
+  std::cout << "  orbit " << (an.shape.orbit.empty() ? "not classified" : an.shape.orbit)
+            << ", max|x| " << an.max_abs_x << ", max|y| " << an.max_abs_y;
+  if (an.window_kind == WindowKind::short_run)
+    std::cout << ", stops in the window " << an.stops_in_window << " (x " << an.stops_x_in_window
+              << ", y " << an.stops_y_in_window << ")";
+  else
+    std::cout << ", stops/" << (an.window_kind == WindowKind::whole_run ? "window " : "period ")
+              << an.stops_per_period << " (x " << an.stops_x_per_period << ", y "
+              << an.stops_y_per_period << ")";
+  std::cout << ", stick fraction " << an.stick_fraction << ", steady " << (an.steady ? "yes" : "no")
+            << " (residual " << an.steady_residual << ")\n";
+  if (regularised) {
+    const double T =
+        an.window.length() / (std::isfinite(an.window_periods) ? an.window_periods : 1.0);
+    std::cout << "  stops are thresholded (a regularised model has no v = 0): speed below "
+                 "stick_speed "
+              << run.stick_speed << " x the window's peak speed (= " << an.stick_speed
+              << ") for at least stick_min_duration " << run.stick_min_duration
+              << " x T (= " << run.stick_min_duration * T << ")\n";
+  }
+}
+
+int run(const RunArgs& a) {
+  if (a.out && a.out->empty())
+    return bad("--out \"\": an empty path; give the folder to write trajectory.csv and "
+               "summary.json into");
+  Scene scene;
+  if (const int rc = load_scene(a, scene); rc != 0) return rc;
+
+  // The output folder is checked, and its staging folder made, before the run starts.
+  std::unique_ptr<outputs::StagedFolder> out;
+  if (a.out) {
+    try {
+      out = std::make_unique<outputs::StagedFolder>(*a.out, run_output_rules());
+    } catch (const outputs::OutputError& e) {
+      return bad("--out " + std::string(e.what()));
+    }
+  }
 
   SolveOptions options;
   const double T = statistics_period(scene).value_or(run_duration(scene));
   // Without --out only the last two periods are kept: the analysis needs one and the residual.
-  if (a.out.empty()) options.record_from = std::max(0.0, run_duration(scene) - 2.0 * T);
+  if (!out) options.record_from = std::max(0.0, run_duration(scene) - 2.0 * T);
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   if (tty) options.progress = [](double f) { std::fprintf(stderr, "\r  %5.1f %%", 100.0 * f); };
   const Solution sol = solve(scene, options);
   if (tty) std::fprintf(stderr, "\r          \r");
   const Analysis an = analyse(scene, sol);
   const nlohmann::json summary = summary_json(scene, sol, an, false);
-  if (!a.out.empty()) {
+  if (out) {
     try {
-      write_out(a.out, sol, summary_json(scene, sol, an, true));
+      write_trajectory(out->path(), sol);
+      write_summary(out->path(), summary_json(scene, sol, an, true));
+      out->commit();
     } catch (const std::exception& e) {
-      std::cerr << "error: " << e.what() << '\n';
-      return 1;
+      std::cerr << "error: --out " << *a.out << ": " << e.what()
+                << " (nothing was written; an earlier output is kept)\n";
+      return 3;
     }
   }
-  if (a.json) {
-    std::cout << summary.dump() << '\n';
-  } else {
-    std::cout << scene.title << "\n  " << sol.solver << ": " << to_string(sol.status) << ' '
-              << sol.message << "\n  orbit " << an.shape.orbit << ", max|x| " << an.max_abs_x
-              << ", max|y| " << an.max_abs_y << ", stops/period " << an.stops_per_period << " (x "
-              << an.stops_x_per_period << ", y " << an.stops_y_per_period << "), stick fraction "
-              << an.stick_fraction << ", steady " << (an.steady ? "yes" : "no") << " (residual "
-              << an.steady_residual << ")\n";
-  }
+  if (a.json)
+    std::cout << summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  else
+    print_human(scene, sol, an);
   return sol.ok() ? 0 : 1;
 }
 
@@ -160,17 +219,28 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--model", a->model, "Override run.model: xia | xia-isotropic | exact | moreau");
   cmd->add_option("--method", a->method,
                   "Override run.method: auto | dopri5 | rk4 | rosenbrock4 | event | moreau");
-  cmd->add_option("--alpha", a->alpha, "Override run.alpha (Xia's sech parameter, > 0)");
-  cmd->add_option("--dt", a->dt, "Override run.dt (fixed step of rk4 and moreau, > 0)");
-  cmd->add_option("--rtol", a->rtol, "Override run.rtol (adaptive methods)");
-  cmd->add_option("--atol", a->atol, "Override run.atol (adaptive methods)");
-  cmd->add_option("--periods", a->periods, "Override run.periods (> 0)");
-  cmd->add_option("--duration", a->duration, "Override run.duration (time units, > 0)");
-  cmd->add_option("--out", a->out, "Write trajectory.csv and summary.json into this folder");
+  std::vector<std::pair<std::string, CLI::Option*>> numbers{
+      {"--alpha",
+       cmd->add_option("--alpha", a->alpha, "Override run.alpha (Xia's sech parameter, > 0)")},
+      {"--dt",
+       cmd->add_option("--dt", a->dt, "Override run.dt (fixed step of rk4 and moreau, > 0)")},
+      {"--rtol", cmd->add_option("--rtol", a->rtol, "Override run.rtol (adaptive methods)")},
+      {"--atol", cmd->add_option("--atol", a->atol, "Override run.atol (adaptive methods)")},
+      {"--periods", cmd->add_option("--periods", a->periods, "Override run.periods (> 0)")},
+      {"--duration",
+       cmd->add_option("--duration", a->duration, "Override run.duration (time units, > 0)")}};
+  cmd->add_option("--out", a->out,
+                  "Write trajectory.csv and summary.json into this folder (replaced whole: "
+                  "docs/outputs.md)");
   cmd->add_flag("--json", a->json, "Print exactly one JSON object (the summary) on stdout");
-  cmd->footer("Exit codes: 0 finished, 1 the run failed (status in the summary), 2 bad input.\n"
+  cmd->footer("Exit codes: 0 finished, 1 the run failed (status in the summary), 2 bad input "
+              "(nothing run, nothing written), 3 the output could not be written.\n"
               "Progress is shown on stderr when it is a terminal.");
-  cmd->callback([a, &exit_code] { exit_code = run(*a); });
+  cmd->callback([a, numbers, &exit_code] {
+    for (const auto& [flag, opt] : numbers)
+      if (opt->count() > 0 && !opt->results().empty()) a->given[flag] = opt->results().front();
+    exit_code = run(*a);
+  });
 }
 
 } // namespace coulomb2d::app
