@@ -5,6 +5,8 @@
 #include <iostream>
 #include <string>
 
+#include "output_folder.hpp"
+
 namespace coulomb2d::repro {
 
 FigureEntry find_figure(std::string_view name) {
@@ -47,7 +49,7 @@ int figure_main(std::string_view figure, int argc, char** argv, const char* defa
     return 2;
   }
   try {
-    return f(o);
+    return run_figure_staged(f, figure, o);
   } catch (const std::exception& e) {
     std::cerr << "error: " << figure << ": " << e.what() << '\n';
     return 3;

@@ -11,6 +11,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "coulomb2d/output.hpp"
+#include "coulomb2d/outputs/run_program.hpp"
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/solve.hpp"
 #include "coulomb2d/trajectory.hpp"
@@ -58,7 +60,8 @@ Results::Results(std::string figure, std::string title, std::string caption, std
       summary_(std::move(summary)), options_(options), start_(std::chrono::steady_clock::now()) {
   if (options_.scenes_dir.empty()) options_.scenes_dir = default_scenes_dir();
   fs::create_directories(options_.out);
-  std::cout << "# " << figure_ << ": " << title_ << "\n# out: " << options_.out.string()
+  const fs::path shown = options_.destination.empty() ? options_.out : options_.destination;
+  std::cout << "# " << figure_ << ": " << title_ << "\n# out: " << shown.string()
             << (options_.full ? "  (full study)" : "") << "\n# name value tolerance verdict\n";
 }
 
@@ -136,12 +139,18 @@ void Results::note(const std::string& line) {
 
 int Results::finish() {
   const double secs = seconds_since(start_);
+  // The folder the user named (not its staging folder), as valid UTF-8: a Latin-1 path is written
+  // with U+FFFD in place of its invalid bytes, and results.json says so.
+  const fs::path dest = options_.destination.empty() ? options_.out : options_.destination;
+  bool replaced = false;
+  const std::string command = valid_utf8("coulomb2d reproduce " + figure_ + " --out " +
+                                             dest.string() + (options_.full ? " --full" : ""),
+                                         &replaced);
   json j = {{"figure", figure_},
             {"title", title_},
             {"caption", caption_},
             {"summary_of_claim", summary_},
-            {"command", "coulomb2d reproduce " + figure_ + " --out " + options_.out.string() +
-                            (options_.full ? " --full" : "")},
+            {"command", command},
             {"full_study", options_.full},
             {"scenes", scenes_},
             {"assumptions", assumptions_},
@@ -154,13 +163,18 @@ int Results::finish() {
             {"passed", passed_},
             {"failed", failed_}};
   for (auto& [k, v] : extra_.items()) j[k] = v;
+  if (replaced) j["replaced_invalid_utf8"] = json::array({"command"});
+  // Written into the output folder, which is a staging folder swapped in whole afterwards
+  // (output_folder.hpp): no temporary file is needed for atomicity.
   const fs::path file = options_.out / "results.json";
   {
-    std::ofstream f(file.string() + ".tmp");
-    f << j.dump(2) << '\n';
+    std::ofstream f(file);
+    f << j.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
+    f.flush();
+    if (!f) throw std::runtime_error("cannot write " + file.string());
   }
-  fs::rename(file.string() + ".tmp", file);
-  std::cout << "# time " << fmt(secs, 3) << " s; results: " << file.string() << '\n';
+  std::cout << "# time " << fmt(secs, 3) << " s; results: " << (dest / "results.json").string()
+            << '\n';
   std::cout << passed_ << " passed, " << failed_ << " failed\n";
   return failed_ == 0 ? 0 : 1;
 }
@@ -329,16 +343,26 @@ bool render(Results& res, const std::string& stem, const std::string& body, int 
       << " enhanced font 'Sans,9' background '#ffffff'\nset output '" << stem << ".svg'\n"
       << body << "\nunset multiplot\nset output\n";
   }
-  const std::string cmd =
-      "cd '" + res.out().string() + "' && gnuplot '" + stem + ".gp' 2> '" + stem + ".gnuplot.log'";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    res.note("gnuplot failed on " + gp.string() + " (see " + stem + ".gnuplot.log)");
+  // gnuplot runs in the output folder with the script's own name as its one argument, started
+  // with an argument vector: no shell, so no byte of the folder's path (a quote in O'Brien/fig6,
+  // a `'; touch x; '`) is ever interpreted.
+  const fs::path log = res.out() / (stem + ".gnuplot.log");
+  const outputs::ProgramResult r = outputs::run_program({"gnuplot", stem + ".gp"}, res.out(), log);
+  std::string why = r.ok() ? "" : r.error;
+  std::error_code ec;
+  for (const char* ext : {".png", ".svg"})
+    if (why.empty() && !(fs::file_size(res.out() / (stem + ext), ec) > 0 && !ec))
+      why = "gnuplot wrote no " + stem + ext;
+  if (!why.empty()) {
+    // Loudly: a failed check (the exit code says so), not just a note.
+    res.check_true(stem + "_figure_drawn", false, Kind::quantitative,
+                   "gnuplot could not draw " + stem + ": " + why + " (see " + stem +
+                       ".gnuplot.log)");
+    std::cerr << "error: gnuplot could not draw " << stem << ": " << why << " (see "
+              << log.filename().string() << ")\n";
     return false;
   }
-  std::error_code ec;
-  if (fs::file_size(res.out() / (stem + ".gnuplot.log"), ec) == 0)
-    fs::remove(res.out() / (stem + ".gnuplot.log"), ec);
+  if (fs::file_size(log, ec) == 0 && !ec) fs::remove(log, ec);
   res.figure(stem + ".png", stem + ".svg", caption);
   return true;
 }
