@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "coulomb2d/reference/linear_flow.hpp"
+#include "scaling.hpp"
 
 namespace coulomb2d::reference {
 
@@ -41,9 +42,9 @@ std::array<double, 2> den_hartog_coefficients(double Omega, double xi) {
   return {(f[0] - f[3] - 1.0 + det) / D, 2.0 * f[2] / D};
 }
 
-// PHYSICS.md: X0 = mu_k a1 + sqrt(P^2 - (mu_k a2/Omega)^2), psi = delta + atan2(mu_k a2/Omega, X0 -
-// mu_k a1)
-DenHartog den_hartog(const OscillatorParameters& p) {
+// docs/physics.md: X0 = mu_k a1 + sqrt(P^2 - (mu_k a2/Omega)^2),
+// psi = delta + atan2(mu_k a2/Omega, X0 - mu_k a1); at forces of order one (den_hartog scales).
+static DenHartog den_hartog_unit(const OscillatorParameters& p) {
   DenHartog r{false, DenHartogFailure::root, nan, nan, nan, nan, nan, nan, false, false};
   const Response lin = linear_response(p.Omega, p.xi);
   const double h = pi / p.Omega;
@@ -82,6 +83,16 @@ DenHartog den_hartog(const OscillatorParameters& p) {
                        : !r.turning_ok ? DenHartogFailure::turning_point
                                        : DenHartogFailure::none;
   r.exists = r.failed_condition == DenHartogFailure::none;
+  return r;
+}
+
+DenHartog den_hartog(const OscillatorParameters& p) {
+  // Homogeneous in (beta, mu_k, mu_s) and the positions (scaling.hpp): solved at forces of order
+  // one, the amplitude and the turning force scaled back exactly; phases and (a1, a2) unchanged.
+  const double s = detail::force_scale({p.beta, p.mu_k, p.mu_s});
+  DenHartog r = den_hartog_unit({p.beta / s, p.Omega, p.xi, p.mu_k / s, p.mu_s / s});
+  r.amplitude *= s;
+  r.turning_force *= s;
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "coulomb2d/reference/linear_flow.hpp"
+#include "scaling.hpp"
 
 namespace coulomb2d::reference {
 
@@ -82,12 +83,11 @@ std::string check(const OscillatorParameters& p, const Candidate& c) {
 
 } // namespace
 
-TwoStop two_stop(const OscillatorParameters& p) {
+namespace {
+
+// The orbit at forces of order one (two_stop scales).
+TwoStop two_stop_unit(const OscillatorParameters& p) {
   TwoStop r{false, nan, nan, nan, nan, "no slide from a breakaway at -Z stops at +Z"};
-  if (const std::string bad = validate(p); !bad.empty()) {
-    r.reason = bad;
-    return r;
-  }
   const double h = pi / p.Omega;
   // Scan theta_b: Z from (1), the slide to its first stop (searched up to a whole period so that
   // the residual stays continuous near tau_s = T/2), residual x(tau_s) - Z.
@@ -134,6 +134,18 @@ TwoStop two_stop(const OscillatorParameters& p) {
     last_reason = why;
   }
   r.reason = last_reason;
+  return r;
+}
+
+} // namespace
+
+TwoStop two_stop(const OscillatorParameters& p) {
+  if (const std::string bad = validate(p); !bad.empty()) return {false, nan, nan, nan, nan, bad};
+  // Homogeneous in (beta, mu_k, mu_s) and Z (scaling.hpp): solved at forces of order one, where
+  // the residual tolerances 1e-15 (1 + beta + mu_s) mean what they say, and Z scaled back exactly.
+  const double s = detail::force_scale({p.beta, p.mu_k, p.mu_s});
+  TwoStop r = two_stop_unit({p.beta / s, p.Omega, p.xi, p.mu_k / s, p.mu_s / s});
+  r.stick_position *= s;
   return r;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The exact circular orbit of the symmetric 2-D oscillator (xi_x = xi_y, isotropic Coulomb
-// friction) under the rotating force beta (cos Omega t, sin Omega t) (PHYSICS.md, Fig. 5).
+// friction) under the rotating force beta (cos Omega t, sin Omega t) (docs/physics.md, Fig. 5).
 // With z = x + i y = A e^{i(Omega t - delta)} the speed is constant, friction is mu_k i z/|z|, and
 //   [(1 - Omega^2) A + i (xi Omega A + mu_k)] = beta e^{i delta}
 //   => [(1 - Omega^2)^2 + (xi Omega)^2] A^2 + 2 xi Omega mu_k A + mu_k^2 - beta^2 = 0,

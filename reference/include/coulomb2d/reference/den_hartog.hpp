@@ -40,7 +40,8 @@ struct DenHartog {
   bool turning_ok;      ///< condition (3) on its own (false when (1) fails)
 };
 
-/// Den Hartog's X0 and psi with the existence test (PHYSICS.md "Den Hartog's non-stop solution").
+/// Den Hartog's X0 and psi with the existence test (docs/physics.md, "Den Hartog's non-stop
+/// solution").
 DenHartog den_hartog(const OscillatorParameters&);
 
 /// The non-stop steady state {x, x'} at time t for the forcing beta cos(Omega t): the closed-form

@@ -4,8 +4,8 @@
 // +mu_k sgn(x_n): x - mu_k sgn(x_n) is a free damped oscillation from rest, so (underdamped, xi <
 // 2) it comes to rest after pi/omega_d at
 //   x_{n+1} = sgn(x_n) [mu_k - (|x_n| - mu_k) q],   q = exp(-zeta pi/omega_d),
-// i.e. |x_{n+1}| = (|x_n| - mu_k) q - mu_k on the other side (PHYSICS.md) while that is >= 0; when
-// it is negative the mass stops on the same side, |x_{n+1}| < mu_k. It stays once |x_{n+1}| <=
+// i.e. |x_{n+1}| = (|x_n| - mu_k) q - mu_k on the other side (docs/physics.md) while that is >= 0;
+// when it is negative the mass stops on the same side, |x_{n+1}| < mu_k. It stays once |x_{n+1}| <=
 // mu_s. Critically/over-damped (xi >= 2): the mass creeps monotonically to sgn(x0) mu_k, reached
 // only as t -> infinity (no overshoot from rest).
 #include <vector>

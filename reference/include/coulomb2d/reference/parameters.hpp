@@ -1,5 +1,5 @@
 #pragma once
-// The 1-D oscillator of the references (paper Eq. 32, PHYSICS.md):
+// The 1-D oscillator of the references (paper Eq. 32, docs/physics.md):
 //   x'' + xi x' + x + mu_k sgn(x') = beta cos(Omega t),   xi = 2 zeta (twice the damping ratio),
 // stuck (x' == 0) while |F_in| = |beta cos(Omega t) - x| <= mu_s.
 #include <string>
