@@ -1,6 +1,7 @@
 // `coulomb2d reference ...`: the closed forms of the reference library on the command line
 // (issue 4): denhartog, boundary, circle, two-stop, and the extras chart and free-decay.
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -37,23 +38,40 @@ std::string number(double v) {
   return json(v).dump();
 }
 
+/// The range of Omega the closed forms answer in bounded time and to full accuracy:
+///  - below 1e-3 the cost grows as 1/Omega (the slides of two-stop and of the boundary are scanned
+///    at 128 points per natural period over a half forcing period: two-stop at Omega 1e-6 took
+///    7.5 s here and 62 s elsewhere; at 1e-3 it takes 1.5 s), and past 1e4 natural periods per
+///    slide the scan grows coarser than a natural period (linear_flow.cpp, automatic_samples);
+///  - above 1e4 the coefficient a1 = (Phi00 - Phi11 - 1 + det Phi)/D of Den Hartog's solution
+///    is a difference of terms of order one that is itself of order h^3 (h = pi/Omega): its
+///    relative round-off error is about eps/h^2 = eps Omega^2/pi^2, 2e-9 at Omega = 1e4 and 2e-5
+///    at 1e6 (measured: X0 Omega^2 moved by 1.6e-5 between 1e4 and 1e6 where the physics moves it
+///    by 1e-9), and Omega^2 overflowed the circle's quadratic beyond ~1e77.
+/// The forces (beta, mu_k, mu_s, x0) have no bound: the closed forms scale them (reference/src/
+/// scaling.hpp). xi <= 1e12, as in scene files ((xi Omega)^2 must not overflow).
+constexpr double Omega_min = 1e-3, Omega_max = 1e4, xi_max = 1e12;
+
 /// A message naming the first bad option (empty when all are fine). `which` lists the options in
 /// use by the subcommand.
-std::string check_options(const Options& o, const std::string& which) {
+std::string check_options(const Options& o, const std::string& which,
+                          const std::function<std::string(const char*, double)>& given) {
   const auto finite = [](double v) { return std::isfinite(v); };
   const auto uses = [&](const char* name) { return which.find(name) != std::string::npos; };
   if (uses("beta") && !(finite(o.beta) && o.beta >= 0.0))
-    return "--beta must be a finite number >= 0 (got " + number(o.beta) + ")";
-  if (uses("Omega") && !(finite(o.Omega) && o.Omega > 0.0))
-    return "--Omega must be a finite number > 0 (got " + number(o.Omega) + ")";
-  if (uses("xi") && !(finite(o.xi) && o.xi >= 0.0))
-    return "--xi must be a finite number >= 0 (got " + number(o.xi) + ")";
+    return "--beta must be a finite number >= 0 (got " + given("--beta", o.beta) + ")";
+  if (uses("Omega") && !(finite(o.Omega) && o.Omega >= Omega_min && o.Omega <= Omega_max))
+    return "--Omega must be a number in [1e-3, 1e4] (got " + given("--Omega", o.Omega) +
+           "; outside it the closed forms are slow or lose accuracy: docs/outputs.md)";
+  if (uses("xi") && !(finite(o.xi) && o.xi >= 0.0 && o.xi <= xi_max))
+    return "--xi must be a number in [0, 1e12] (got " + given("--xi", o.xi) + ")";
   if (uses("mu") && !(finite(o.mu_k) && o.mu_k >= 0.0))
-    return "--mu-k must be a finite number >= 0 (got " + number(o.mu_k) + ")";
+    return "--mu-k must be a finite number >= 0 (got " + given("--mu-k", o.mu_k) + ")";
   if (uses("mu") && !(finite(o.mu_s) && o.mu_s >= o.mu_k))
-    return "--mu-s must be a finite number >= --mu-k = " + number(o.mu_k) + " (got " +
-           number(o.mu_s) + ")";
-  if (uses("x0") && !finite(o.x0)) return "--x0 must be a finite number (got " + number(o.x0) + ")";
+    return "--mu-s must be a finite number >= --mu-k = " + given("--mu-k", o.mu_k) + " (got " +
+           given("--mu-s", o.mu_s) + ")";
+  if (uses("x0") && !finite(o.x0))
+    return "--x0 must be a finite number (got " + given("--x0", o.x0) + ")";
   return {};
 }
 
@@ -103,7 +121,14 @@ void set_callback(CLI::App* sub, const std::shared_ptr<Options>& o, std::string 
   sub->callback([o, which = std::move(which), &exit_code, work, sub]() {
     const CLI::Option* mu_s = sub->get_option_no_throw("--mu-s");
     if (mu_s != nullptr && mu_s->count() == 0) o->mu_s = o->mu_k;
-    if (const std::string bad = check_options(*o, which); !bad.empty()) {
+    // A value is echoed as it was typed (-1e-300, not -0.000000 or a rounded form).
+    const auto given = [sub](const char* flag, double v) {
+      const CLI::Option* opt = sub->get_option_no_throw(flag);
+      if (opt != nullptr && opt->count() > 0 && !opt->results().empty())
+        return opt->results().front();
+      return number(v);
+    };
+    if (const std::string bad = check_options(*o, which, given); !bad.empty()) {
       std::cerr << "coulomb2d reference " << sub->get_name() << ": " << bad << '\n';
       exit_code = 2;
       return;
