@@ -15,8 +15,11 @@ in a short form (%.6g) when their shortest round-trip form is long; the title at
 the full value. The Markdown twin prints the full value.
 
 Standard library only. Exit code 0 when the report was written; 1 when an input is unusable
-(a results.json without "figure" or "checks", bad JSON); with --strict also when any problem was
-found (a missing image or scene, a test named in errata.json that does not exist).
+(a results.json without "figure" or "checks", bad JSON), when --build is not a build folder or
+--out cannot be replaced (its files not all ours, not writable, a mount point, ...: nothing is
+written then); with --strict also when any problem was found (a missing image or scene, a test
+named in errata.json that does not exist, a reproduction missing or partial). OUT is replaced
+whole (safe_output.py): the earlier report stays until the new one is complete.
 """
 
 from __future__ import annotations
@@ -32,8 +35,9 @@ import re
 import shutil
 import subprocess
 import sys
-import tempfile
 from pathlib import Path
+
+import safe_output
 
 HERE = Path(__file__).resolve().parent
 SOURCE_ROOT = HERE.parent
@@ -312,9 +316,33 @@ class Report:
         text = re.sub(r"(?<![\w\"])-NaN\b", "NaN", text)
         return json.loads(text)
 
+    def check_reproductions(self, base: Path, found: list[Path]):
+        """Missing or partial reproductions are problems (--strict fails on them): a figure whose
+        executable is in the build but whose results.json is not, a figure folder without
+        results.json (an interrupted or failed reproduce of an older version), a staging folder
+        (a reproduction being written, or killed), no results at all."""
+        have = {p.parent.name for p in found}
+        if not found:
+            self.warn(f"no reproduction results in {base} (run them first: "
+                      f"ctest --test-dir {self.build} -L reproduction)")
+        figure_files = {".png", ".svg", ".dat", ".gp"}
+        for d in sorted(base.iterdir()) if base.is_dir() else []:
+            if not d.is_dir() or d.name == "CMakeFiles":
+                continue
+            if re.fullmatch(r".+\.partial-\d+", d.name):
+                self.warn(f"{d}: a staging folder: a reproduction is being written or was killed")
+            elif d.name not in have and any(f.suffix in figure_files for f in d.rglob("*")):
+                self.warn(f"{d}: figure files without results.json (an interrupted or failed "
+                          f"reproduction): left out of the report")
+        for fig in FIGURE_ORDER + [DENHARTOG, "beyond_timeseries"]:
+            if (self.build / "bin" / fig).is_file() and fig not in have:
+                self.warn(f"{fig}: built ({self.build / 'bin' / fig}) but {base / fig / 'results.json'} "
+                          f"does not exist: the reproduction has not run")
+
     def load_figures(self):
         base = self.build / "reproductions"
         found = sorted(base.glob("*/results.json")) if base.is_dir() else []
+        self.check_reproductions(base, found)
         for path in found:
             try:
                 data = self.load_json(path)
@@ -1015,9 +1043,28 @@ class Report:
                 "<title>coulomb2d — reproduction report</title>"
                 f"<style>{STYLE}</style></head>\n<body><main>\n" + "\n".join(d.h)
                 + "\n</main></body></html>\n")
-        (self.out / "index.html").write_text(page, encoding="utf-8")
-        (self.out / "README.md").write_text("\n".join(d.m), encoding="utf-8")
-        (self.out / MARKER).write_text("written by report/make_report.py; safe to delete\n")
+        # Paths (and any text) may hold bytes that are not UTF-8 (a Latin-1 folder name): written
+        # as U+FFFD, one per byte, as the C++ outputs do; main() lists it among the problems.
+        # The marker that lists the files is written by safe_output.StagedFolder.commit().
+        (self.out / "index.html").write_text(utf8_text(page), encoding="utf-8")
+        (self.out / "README.md").write_text(utf8_text("\n".join(d.m)), encoding="utf-8")
+
+
+def utf8_clean(s: str) -> bool:
+    """True when s can be written as UTF-8 (no lone surrogates from undecodable bytes)."""
+    try:
+        s.encode("utf-8")
+        return True
+    except UnicodeEncodeError:
+        return False
+
+
+def utf8_text(s) -> str:
+    """s with every lone surrogate (an undecodable byte of a path, or a JSON \\udcxx) as U+FFFD."""
+    s = str(s)
+    if utf8_clean(s):
+        return s
+    return "".join("\ufffd" if "\ud800" <= ch <= "\udfff" else ch for ch in s)
 
 
 def pointer_join(ptr: str, *parts) -> str:
@@ -1202,38 +1249,63 @@ def environment(build: Path, source: Path) -> dict:
 # --------------------------------------------------------------------------------------------
 
 
+def check_build(given: Path) -> Path:
+    """The build folder, resolved; SystemExit with a message when it is not one."""
+    build = Path(os.path.abspath(given))
+    if not build.is_dir():
+        raise SystemExit(f"make_report: error: --build {given}: not a folder (give the CMake build "
+                         f"folder, e.g. build)")
+    if not (build / "CMakeCache.txt").is_file() and not (build / "reproductions").is_dir():
+        raise SystemExit(f"make_report: error: --build {given}: not a build folder (it has neither "
+                         f"CMakeCache.txt nor reproductions/)")
+    return build
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--build", required=True, type=Path, help="the CMake build folder")
-    ap.add_argument("--out", required=True, type=Path, help="the report folder to write")
+    ap.add_argument("--out", required=True, type=Path,
+                    help="the report folder to write (replaced whole: docs/outputs.md)")
     ap.add_argument("--source", type=Path, default=SOURCE_ROOT, help="the source tree (default: this checkout)")
-    ap.add_argument("--strict", action="store_true", help="exit 1 when any problem was found")
+    ap.add_argument("--strict", action="store_true",
+                    help="exit 1 when any problem was found (a missing image or scene, a missing or "
+                         "partial reproduction, ...)")
     a = ap.parse_args(argv)
-    out = a.out.resolve()
-    if out.exists() and not out.is_dir():
-        print(f"make_report: error: {out} exists and is not a folder", file=sys.stderr)
-        return 1
-    if out.is_dir() and any(out.iterdir()) and not (out / MARKER).exists():
-        print(f"make_report: error: {out} is not empty and was not written by make_report.py; "
-              f"refusing to replace it", file=sys.stderr)
-        return 1
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=".report-", dir=out.parent))
+    # Everything that can be checked before the work is checked first: the old report stays until
+    # the new one is complete (safe_output.py).
     try:
-        r = Report(a.build.resolve(), tmp, a.source.resolve())
-        try:
-            r.write()
-        except SystemExit as e:
-            print(e, file=sys.stderr)
-            return 1
-        if out.exists():
-            shutil.rmtree(out)
-        tmp.rename(out)
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp, ignore_errors=True)
+        build = check_build(a.build)
+        out = safe_output.check_destination(a.out, MARKER)
+    except SystemExit as e:
+        print(e, file=sys.stderr)
+        return 1
+    except safe_output.DestinationError as e:
+        print(f"make_report: error: {e}", file=sys.stderr)
+        return 1
+    try:
+        with safe_output.StagedFolder(out, MARKER) as stage:
+            r = Report(build, stage.path, a.source.resolve())
+            for what, p in (("--build", build), ("--out", out)):
+                if not utf8_clean(str(p)):
+                    r.warn(f"{what} holds bytes that are not UTF-8: they are shown as U+FFFD")
+            try:
+                r.write()
+            except SystemExit as e:
+                print(e, file=sys.stderr)
+                return 1
+            stage.commit()
+    except safe_output.DestinationError as e:
+        print(f"make_report: error: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:
+        print(f"make_report: error: cannot write the report {a.out}: {e.strerror or e} "
+              f"({e.filename or ''}); the earlier report, if any, is kept", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("make_report: interrupted; the earlier report, if any, is kept", file=sys.stderr)
+        return 130
     n = len(r.figures)
-    print(f"make_report: wrote {out}/index.html and README.md ({n} reproduction(s), "
+    print(f"make_report: wrote {utf8_text(out)}/index.html and README.md ({n} reproduction(s), "
           f"{len(r.problems)} problem(s))")
     return 1 if (a.strict and r.problems) else 0
 

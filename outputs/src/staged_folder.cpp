@@ -25,10 +25,6 @@ namespace coulomb2d::outputs {
 
 namespace {
 
-std::string quoted(const fs::path& p) {
-  return p.string();
-}
-
 std::string errno_text(int e) {
   return std::strerror(e);
 }
@@ -134,47 +130,47 @@ std::string check_destination(const fs::path& given, const FolderRules& rules) {
   const fs::path dir = resolve(given);
   const std::string name = dir.filename().string();
   if (name.empty() || name == "." || name == ".." || dir == dir.root_path())
-    return quoted(given) + ": cannot be replaced (it names no folder inside a parent)";
+    return given.string() + ": cannot be replaced (it names no folder inside a parent)";
   const fs::path parent = dir.parent_path();
   std::error_code ec;
   const auto parent_status = fs::status(parent, ec);
   if (!fs::exists(parent_status))
-    return quoted(given) + ": the parent folder " + quoted(parent) + " does not exist";
+    return given.string() + ": the parent folder " + parent.string() + " does not exist";
   if (!fs::is_directory(parent_status))
-    return quoted(given) + ": " + quoted(parent) + " is not a folder";
-  if (const std::string w = not_writable(parent); !w.empty())
-    return quoted(given) + ": the parent folder " + quoted(parent) + " " + w;
+    return given.string() + ": " + parent.string() + " is not a folder";
   if (const std::string f = protected_flag(parent); !f.empty())
-    return quoted(given) + ": the parent folder " + quoted(parent) + " is " + f;
+    return given.string() + ": the parent folder " + parent.string() + " is " + f;
+  if (const std::string w = not_writable(parent); !w.empty())
+    return given.string() + ": the parent folder " + parent.string() + " " + w;
 
-  struct stat st {
-  }, pst{};
+  struct stat st = {};
+  struct stat pst = {};
   if (::lstat(dir.c_str(), &st) != 0) {
     if (errno == ENOENT) return {}; // a new folder
-    return quoted(given) + ": " + errno_text(errno);
+    return given.string() + ": " + errno_text(errno);
   }
-  if (!S_ISDIR(st.st_mode)) return quoted(given) + ": exists and is not a folder";
+  if (!S_ISDIR(st.st_mode)) return given.string() + ": exists and is not a folder";
   if (::stat(parent.c_str(), &pst) == 0 && pst.st_dev != st.st_dev)
-    return quoted(given) + ": is a mount point (another filesystem than its parent " +
-           quoted(parent) + "), which no rename can replace; give a folder inside it, e.g. " +
+    return given.string() + ": is a mount point (another filesystem than its parent " +
+           parent.string() + "), which no rename can replace; give a folder inside it, e.g. " +
            (given / "out").string();
-  if (const std::string w = not_writable(dir); !w.empty()) return quoted(given) + " " + w;
-  if (const std::string f = protected_flag(dir); !f.empty()) return quoted(given) + " is " + f;
+  if (const std::string f = protected_flag(dir); !f.empty()) return given.string() + " is " + f;
+  if (const std::string w = not_writable(dir); !w.empty()) return given.string() + " " + w;
   const std::vector<std::string> present = files_under(dir);
   if (present.empty() && !fs::exists(dir / manifest_name)) return {}; // an empty folder
   if (const auto listed = read_manifest(dir)) {
     for (const std::string& f : present)
       if (!listed->count(f))
-        return quoted(given) + ": holds " + f + ", which coulomb2d did not write (it is not in " +
+        return given.string() + ": holds " + f + ", which coulomb2d did not write (it is not in " +
                manifest_name +
                "); refusing to replace the folder: move that file away or choose another folder";
   } else if (!(rules.earlier_output && rules.earlier_output(dir))) {
-    return quoted(given) + ": is not empty and is not an earlier output of coulomb2d (no " +
+    return given.string() + ": is not empty and is not an earlier output of coulomb2d (no " +
            std::string(manifest_name) +
            " in it); refusing to replace it: choose a new or empty folder";
   }
   if (const std::string u = unremovable(dir); !u.empty())
-    return quoted(given) + ": its earlier output cannot be removed: " + u;
+    return given.string() + ": its earlier output cannot be removed: " + u;
   return {};
 }
 
