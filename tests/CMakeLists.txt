@@ -26,6 +26,7 @@ coulomb2d_test_folder(reference coulomb2d::reference)
 coulomb2d_test_folder(extremes coulomb2d::reference)
 coulomb2d_test_folder(forcing)
 coulomb2d_test_folder(agreement coulomb2d::reference)
+coulomb2d_test_folder(outputs coulomb2d::outputs)
 
 add_subdirectory(stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
