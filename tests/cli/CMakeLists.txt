@@ -1,22 +1,30 @@
-# Command-line tests of `coulomb2d` (ctest label `cli`): bad input is refused with exit code 2 and
-# nothing written, and the shared contract of the command (../shared/checks/contract.py).
+# Command-line tests of `coulomb2d` and of report/make_report.py (Python, standard library only).
+# Each prints `ok`/`FAIL`/`skip` lines and closes with `N passed, M failed, K skipped`.
+#   cli_bad_input       the corpus of invalid scenes and unwritable --out folders: exit 2, the file
+#                       and key named, nothing written
+#   cli_contract        the documented interface: run --json keys and types for every model,
+#                       --out files, bad input, unfinished and short runs, the reference commands
+#   cli_hostile_outputs no shell, quotes and Latin-1 paths, interrupted / killed / concurrent /
+#                       refused writes of run --out and reproduce --out
+#   report_hostile      the same for make_report.py --out, and missing or partial reproductions
 
 add_test(NAME cli_bad_input
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py
                  $<TARGET_FILE:coulomb2d> ${PROJECT_SOURCE_DIR}/tests/scene/invalid)
 set_tests_properties(cli_bad_input PROPERTIES LABELS cli TIMEOUT 600)
 
-set(COULOMB2D_CONTRACT_MODELS "xia,xia-isotropic,exact,moreau" CACHE STRING
-    "Models the shared contract checker runs, comma-separated (widened as models arrive)")
-set(COULOMB2D_CONTRACT_FLAGS "" CACHE STRING
-    "Extra arguments of the shared contract checker, a CMake list (e.g. --skip-reference)")
+add_test(NAME cli_contract
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/contract.py
+                 $<TARGET_FILE:coulomb2d>)
+set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 300)
 
-set(coulomb2d_contract ${PROJECT_SOURCE_DIR}/../shared/checks/contract.py)
-if(EXISTS ${coulomb2d_contract})
-  add_test(NAME cli_contract
-           COMMAND ${Python3_EXECUTABLE} ${coulomb2d_contract} $<TARGET_FILE:coulomb2d>
-                   --models ${COULOMB2D_CONTRACT_MODELS} ${COULOMB2D_CONTRACT_FLAGS})
-  set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 900)
-else()
-  message(STATUS "cli_contract not registered: ${coulomb2d_contract} does not exist")
-endif()
+# Uses the figure executables beside coulomb2d (denhartog, fig3).
+add_test(NAME cli_hostile_outputs
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_outputs.py
+                 $<TARGET_FILE:coulomb2d>)
+set_tests_properties(cli_hostile_outputs PROPERTIES LABELS cli TIMEOUT 300)
+
+add_test(NAME report_hostile
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_report.py
+                 ${PROJECT_SOURCE_DIR}/report/make_report.py ${PROJECT_SOURCE_DIR}/report/tests/fixture)
+set_tests_properties(report_hostile PROPERTIES LABELS report TIMEOUT 300)

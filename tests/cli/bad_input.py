@@ -18,7 +18,7 @@ exe, corpus = sys.argv[1], os.path.abspath(sys.argv[2])
 if not os.access(exe, os.X_OK):
     sys.exit(f"bad_input.py: {exe} is not an executable")
 
-passed = failed = 0
+passed = failed = skipped = 0
 
 
 def check(label, cond, detail=""):
@@ -123,20 +123,31 @@ try:
     refused_out("--out is an existing regular file: exit 2", regular)
     with open(regular, encoding="utf-8") as f:
         check("--out an existing regular file leaves it untouched", f.read() == "not a folder\n")
+    # A folder nothing can be written into. Root ignores permission bits, so as root the folder is
+    # made immutable (chattr +i) instead; where neither works the case is skipped, and counted.
+    ro = os.path.join(base, "read-only")
+    os.mkdir(ro)
     if os.geteuid() != 0:
-        ro = os.path.join(base, "read-only")
-        os.mkdir(ro)
         os.chmod(ro, 0o555)
-        try:
-            refused_out("--out under a read-only folder: exit 2, nothing written",
+        how, undo = "mode 555", lambda: os.chmod(ro, 0o755)
+    elif shutil.which("chattr") and subprocess.run(["chattr", "+i", ro],
+                                                   capture_output=True).returncode == 0:
+        how, undo = "immutable, chattr +i (running as root)", lambda: subprocess.run(["chattr", "-i", ro])
+    else:
+        how, undo = None, lambda: None
+    try:
+        if how:
+            refused_out(f"--out under a read-only folder ({how}): exit 2, nothing written",
                         os.path.join(ro, "x"))
             check("the read-only folder stays empty", os.listdir(ro) == [])
-        finally:
-            os.chmod(ro, 0o755)
-    else:
-        print("skip  --out under a read-only folder (running as root, which ignores permissions)")
+        else:
+            skipped += 1
+            print("skip  --out under a read-only folder (root, and chattr +i is not available "
+                  "on this filesystem)")
+    finally:
+        undo()
 finally:
     shutil.rmtree(base, ignore_errors=True)
 
-print(f"{passed} passed, {failed} failed")
+print(f"{passed} passed, {failed} failed, {skipped} skipped")
 sys.exit(1 if failed else 0)
