@@ -42,6 +42,8 @@ void add_reproduce_command(CLI::App& app, int& exit_code) {
     const auto exe = std::filesystem::canonical("/proc/self/exe", ec);
     const auto build = ec ? std::filesystem::current_path() : exe.parent_path().parent_path();
     o.out = *out ? std::filesystem::path(**out) : build / "reproductions" / *figure;
+    // The default's parent is ours to make; a folder the user names must have its parent.
+    if (!*out) std::filesystem::create_directories(o.out.parent_path(), ec);
     o.full = *full;
     try {
       // The folder is replaced whole or not at all (output_folder.hpp).

@@ -252,6 +252,7 @@ std::string describe_window(const Scene& scene, const Solution& sol, const Analy
            g(an.window_periods) + " of a period T = " + T +
            ": counts are of this window, per-period numbers and the orbit class are not given";
   case WindowKind::none:
+    if (sol.ok()) return "none: fewer than two samples were recorded, so there are no statistics";
     return "none: the run did not finish (" + std::string(to_string(sol.status)) +
            " at t = " + g(sol.t_end) + " of " + g(run_duration(scene)) +
            "), so it has no statistics";
