@@ -19,10 +19,10 @@ using json = nlohmann::json;
 namespace fs = std::filesystem;
 
 struct ReproOptions {
-  fs::path out;        ///< output folder (created); while staged, the staging folder
+  fs::path out;         ///< output folder (created); while staged, the staging folder
   fs::path destination; ///< the folder the user named, when `out` is its staging folder
-  bool full = false;   ///< the full convergence study (slow)
-  fs::path scenes_dir; ///< reproductions/scenes (default: the source folder)
+  bool full = false;    ///< the full convergence study (slow)
+  fs::path scenes_dir;  ///< reproductions/scenes (default: the source folder)
 };
 
 /// The source folder of the scenes, compiled in.
