@@ -27,6 +27,9 @@ coulomb2d_test_folder(extremes coulomb2d::reference)
 coulomb2d_test_folder(forcing)
 coulomb2d_test_folder(agreement coulomb2d::reference)
 coulomb2d_test_folder(outputs coulomb2d::outputs)
+# The independent reference (a library in independent/lib, its tests in independent/*.cpp).
+add_subdirectory(independent/lib)
+coulomb2d_test_folder(independent coulomb2d::independent coulomb2d::reference)
 
 add_subdirectory(stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
