@@ -30,6 +30,12 @@ coulomb2d_test_folder(outputs coulomb2d::outputs)
 # The independent reference (a library in independent/lib, its tests in independent/*.cpp).
 add_subdirectory(independent/lib)
 coulomb2d_test_folder(independent coulomb2d::independent coulomb2d::reference)
+# Its larger random set (label slow, left out of CI).
+add_executable(independent_slow_tests independent/slow/random_agreement_test.cpp)
+target_link_libraries(independent_slow_tests PRIVATE coulomb2d::solver coulomb2d::independent
+                      coulomb2d_warnings GTest::gtest_main)
+gtest_discover_tests(independent_slow_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "independent."
+                     PROPERTIES LABELS slow TIMEOUT 900)
 
 add_subdirectory(stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
