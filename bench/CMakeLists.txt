@@ -2,14 +2,16 @@
 # script plot.py (stdlib + gnuplot) and the ctest smoke run `bench_smoke` (label benchmark).
 find_package(benchmark REQUIRED)
 add_executable(work_precision work_precision.cpp)
-target_link_libraries(work_precision PRIVATE coulomb2d::solver coulomb2d::reference
+target_link_libraries(work_precision PRIVATE coulomb2d::solver coulomb2d::reference coulomb2d::independent
                       benchmark::benchmark coulomb2d_warnings)
 
-# The smoke run: a thin grid in seconds, then the plots, into BUILD/bench/ (where the report
+# The smoke run: a thin grid in seconds, then the plots, into BUILD/bench/, then the accuracy floors
+# (check_floors.py: errors against the truths; the speed floors live in the benchmark's tables) (where the report
 # generator looks for benchmark.json, the diagrams and choose.md/choose.json).
 add_test(NAME bench_smoke
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:work_precision>
                  -DPYTHON=${Python3_EXECUTABLE} -DPLOT=${CMAKE_CURRENT_SOURCE_DIR}/plot.py
+                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_floors.py
                  -DOUT=${CMAKE_BINARY_DIR}/bench -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)
 set_tests_properties(bench_smoke PROPERTIES LABELS benchmark TIMEOUT 120)
 

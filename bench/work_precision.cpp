@@ -26,11 +26,14 @@
 // (measured: the same case 20 % apart between runs of the same build) does not land on one side
 // of a comparison: the ratios in the floors compare minima taken over the same stretch of time.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <regex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +41,7 @@
 #include <benchmark/benchmark.h>
 
 #include "coulomb2d/analysis.hpp"
+#include "coulomb2d/independent/reference.hpp"
 #include "coulomb2d/reference/circle.hpp"
 #include "coulomb2d/reference/two_stop.hpp"
 #include "coulomb2d/solve.hpp"
@@ -110,7 +114,8 @@ double state_error(const State& a, const State& b) {
   return e;
 }
 
-// The truth tolerance of the event solver: its tightest setting.
+// The truth tolerance of the independent reference (its estimate at 1e-13: 3e-15 ... 5e-15 on
+// Figs. 6 and 7-left), and the event solver's tightest setting (its truth check).
 constexpr double truth_rtol = 1e-13;
 
 /// Circle (Fig. 5 values with Omega = 0.2): beta_x = beta_y = 0.5, phi_y = pi/2, Omega 0.2, xi 1,
@@ -175,39 +180,40 @@ BenchScene fig4_scene() {
   return b;
 }
 
-/// Truth of a 2-D scene without closed form: the event solver at its tightest tolerance
-/// (truth_rtol); if that run fails, the tightest of 1e-12, 1e-11, 1e-10 that finishes (the
-/// context says which). Its own error is estimated by the distance to the run one decade looser
-/// (context truth_spread:NAME). The same solver meets the closed forms of the circle and of
-/// Fig. 4's two-stop orbit (context truth_check:*), which is what makes it a truth here.
-void event_truth(BenchScene& b) {
-  Scene s = b.scene;
-  s.run.model = Model::exact;
-  for (double rtol : {truth_rtol, 1e-12, 1e-11, 1e-10}) {
-    const Solution sol = run_event(b.scene, rtol, last_period(b.scene, b.period));
-    if (!sol.ok() || sol.samples.empty()) {
-      std::fprintf(stderr, "work_precision: truth of %s: the event solver at rtol %s: %s %s\n",
-                   b.name.c_str(), sci(rtol).c_str(), std::string(to_string(sol.status)).c_str(),
-                   sol.message.c_str());
-      continue;
-    }
-    const Analysis a = analyse(s, sol);
-    b.truth.final = sol.samples.back().state;
-    b.truth.amp_x = a.max_abs_x;
-    b.truth.amp_y = a.max_abs_y;
-    b.truth.stick_fraction = a.stick_fraction;
-    b.truth.source = "event solver at rtol " + sci(rtol);
-    const Solution loose = run_event(b.scene, rtol * 10, last_period(b.scene, b.period));
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%.3e (final-state distance to rtol %s, status %s)",
-                  loose.samples.empty() ? not_a_number
-                                        : state_error(loose.samples.back().state, b.truth.final),
-                  sci(rtol * 10).c_str(), std::string(to_string(loose.status)).c_str());
-    b.truth.spread = buf;
+/// Truth of a 2-D scene without closed form: the independent reference (tests/independent: a
+/// second implementation of the exact law that shares no code with the solvers, GSL's bsimp in
+/// the Sundman time) at rtol truth_rtol; its own error estimate (the distance to its run at
+/// rtol/10) is the context truth_spread:NAME. It meets the closed forms of the circle and of
+/// Fig. 4's two-stop orbit (context truth_check:*:independent_final_error), and the event solver
+/// at its tightest tolerance is compared with it (truth_check:NAME:event2d_rtol_1e-13_final_error):
+/// until this truth, that run was the truth of Figs. 6 and 7-left, a distance to itself.
+void independent_truth(BenchScene& b) {
+  const double t_end = run_duration(b.scene);
+  independent::Options o;
+  o.rtol = truth_rtol;
+  o.window_begin = t_end - b.period;
+  const independent::Orbit r = independent::integrate(b.scene, t_end, o);
+  if (!r.ok) {
+    std::fprintf(stderr, "work_precision: truth of %s: the independent reference failed: %s\n",
+                 b.name.c_str(), r.message.c_str());
+    b.truth.final.fill(not_a_number);
+    b.truth.source = "none: the independent reference failed: " + r.message;
     return;
   }
-  b.truth.final.fill(not_a_number);
-  b.truth.source = "none: the event solver failed at every tolerance";
+  b.truth.final = r.final_state;
+  b.truth.amp_x = r.max_abs_x;
+  b.truth.amp_y = r.max_abs_y;
+  double rest = 0.0;
+  for (const auto& st : r.stick_intervals)
+    rest += std::max(0.0, std::min(st.end, t_end) - std::max(st.begin, o.window_begin));
+  b.truth.stick_fraction = rest / b.period;
+  b.truth.source = "independent reference (tests/independent) at rtol " + sci(truth_rtol);
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "%.3e (its estimate of the final-state error; amplitudes %.3e, event times %.3e)",
+                r.error_estimate.final_state, r.error_estimate.amplitude,
+                r.error_estimate.event_time);
+  b.truth.spread = buf;
 }
 
 /// Fig. 6: xi 1, mu 0.4, beta 0.5/0.5, Omega 0.2, phi_y = pi/4; 5 periods.
@@ -217,7 +223,7 @@ BenchScene fig6_scene() {
   b.scene = base_scene("Fig. 6: elliptic orbit, two stops per cycle", 1.0, 0.4, {0.5, 0.2, 0.0},
                        {0.5, 0.2, pi / 4}, 5.0);
   b.period = 2 * pi / 0.2;
-  event_truth(b);
+  independent_truth(b);
   return b;
 }
 
@@ -228,7 +234,7 @@ BenchScene fig7_scene() {
   b.scene =
       base_scene("Fig. 7 left: two frequencies", 0.5, 0.4, {0.4, 0.3, 0.0}, {0.3, 0.2, 0.0}, 3.0);
   b.period = 20 * pi;
-  event_truth(b);
+  independent_truth(b);
   return b;
 }
 
@@ -256,6 +262,33 @@ Solution run_case(const Case& c, const Scene& scene, const SolveOptions& opt) {
   return {};
 }
 
+// Progress on stderr (issue 19: long commands say how far they are): repetition i of n (n =
+// cases x repetitions), the elapsed time and an estimate of the rest (elapsed / i x (n - i)),
+// every 2 s and at the end. Google Benchmark calls bench_case several times per repetition while
+// it settles the iteration count, and accepts a call as the repetition's result once its timed
+// loop lasted min_time (it reuses the count for later repetitions): a call whose loop lasted
+// min_time counts as one repetition done.
+struct Progress {
+  long long total = 0, done = 0;
+  double min_time = 0.0;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last = start;
+  void tick(const std::string& name, double seconds) {
+    if (seconds < min_time || done >= total) return; // (a few extra calls pass min_time)
+    ++done;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(2) && done < total) return;
+    last = now;
+    const double el = std::chrono::duration<double>(now - start).count();
+    const double left =
+        done < total ? el / static_cast<double>(done) * static_cast<double>(total - done) : 0.0;
+    std::fprintf(stderr,
+                 "[work_precision] repetition %lld of %lld (%s), elapsed %.0f s, about %.0f s "
+                 "left\n",
+                 std::min(done, total), total, name.c_str(), el, left);
+  }
+};
+Progress progress;
+
 void bench_case(benchmark::State& st, const Case& c) {
   Scene scene = c.scene->scene;
   const double periods = scene.run.periods;
@@ -264,11 +297,14 @@ void bench_case(benchmark::State& st, const Case& c) {
   const SolveOptions opt = last_period(scene, c.scene->period);
   const double t_end = run_duration(scene);
   Solution sol;
+  const auto loop_start = std::chrono::steady_clock::now();
   for (auto _ : st) {
     sol = Solution{}; // free the previous run before the next one
     sol = run_case(c, scene, opt);
     benchmark::ClobberMemory(); // (DoNotOptimize(double&) of benchmark 1.7 miscompiles with g++ 12)
   }
+  progress.tick(
+      c.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count());
   const bool ok = sol.ok() && !sol.samples.empty() &&
                   std::abs(sol.t_end - t_end) <= 1e-9 * std::max(1.0, t_end);
   double err_final = not_a_number, err_amp = not_a_number, err_stick = not_a_number;
@@ -330,7 +366,7 @@ Grid smoke_grid() {
   g.rtols_dopri5 = {1e-4, 1e-8};
   g.rtols_rosenbrock = {1e-6};
   g.dts_rk4 = {1e-2};
-  g.rtols_event = {1e-6, 1e-10};
+  g.rtols_event = {1e-6, 1e-10, 1e-12}; // (1e-12: the event solver's floor, check_floors.py)
   g.dts_moreau = {1e-2, 1e-3};
   return g;
 }
@@ -456,33 +492,42 @@ int main(int argc, char** argv) {
   scenes.push_back(fig6_scene());
   scenes.push_back(fig7_scene());
 
-  // The truths checked: the event solver at its tightest tolerance against the closed forms it
-  // replaces on Fig. 6 and Fig. 7 (the circle and the two-stop orbit of Fig. 4, with the 2-D
-  // solver), and Fig. 4's two-stop state against the 1-D analytic solver (transient decayed).
+  // The truths checked: the independent reference against the closed forms of the circle and of
+  // Fig. 4's two-stop orbit (it is the truth of Figs. 6 and 7-left), the event solver at its
+  // tightest tolerance against every truth, and Fig. 4's two-stop state against the 1-D analytic
+  // solver (transient decayed).
   benchmark::AddCustomContext("grid", smoke ? "smoke" : "full");
   for (const BenchScene& b : scenes) {
     benchmark::AddCustomContext("truth:" + b.name, b.truth.source);
     if (!b.truth.spread.empty())
       benchmark::AddCustomContext("truth_spread:" + b.name, b.truth.spread);
-    if (b.name == "circle" || b.name == "fig4") {
-      const Solution ev = run_event(b.scene, truth_rtol, last_period(b.scene, b.period));
+    const auto context = [&](const std::string& key, const State& s, const char* status) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "%.3e (status %s)",
-                    ev.samples.empty() ? not_a_number
-                                       : state_error(ev.samples.back().state, b.truth.final),
-                    std::string(to_string(ev.status)).c_str());
-      benchmark::AddCustomContext("truth_check:" + b.name + ":event2d_rtol_1e-13_final_error", buf);
+      std::snprintf(buf, sizeof buf, "%.3e (status %s)", state_error(s, b.truth.final), status);
+      benchmark::AddCustomContext("truth_check:" + b.name + ":" + key, buf);
+    };
+    // the event solver at its tightest tolerance against every truth
+    const Solution ev = run_event(b.scene, truth_rtol, last_period(b.scene, b.period));
+    State nan_state;
+    nan_state.fill(not_a_number);
+    context("event2d_rtol_1e-13_final_error",
+            ev.samples.empty() ? nan_state : ev.samples.back().state,
+            std::string(to_string(ev.status)).c_str());
+    if (b.name == "circle" ||
+        b.name == "fig4") { // the independent reference against the closed forms
+      independent::Options o;
+      o.rtol = truth_rtol;
+      o.estimate_error = false;
+      const auto r = independent::integrate(b.scene, run_duration(b.scene), o);
+      context("independent_final_error", r.ok ? r.final_state : nan_state,
+              r.ok ? "finished" : "failed");
     }
     if (b.name == "fig4") {
       Scene s = b.scene;
       s.run.model = Model::exact;
       const Solution an = solve_exact_analytic_1d(s, last_period(s, b.period));
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%.3e (status %s)",
-                    an.samples.empty() ? not_a_number
-                                       : state_error(an.samples.back().state, b.truth.final),
-                    std::string(to_string(an.status)).c_str());
-      benchmark::AddCustomContext("truth_check:fig4:analytic1d_final_error", buf);
+      context("analytic1d_final_error", an.samples.empty() ? nan_state : an.samples.back().state,
+              std::string(to_string(an.status)).c_str());
     }
   }
 
@@ -494,6 +539,30 @@ int main(int argc, char** argv) {
         ->ComputeStatistics("min", min_stat);
   }
 
+  // Debian's libbenchmark is built without NDEBUG and prints "Library was built as DEBUG": that
+  // is about the benchmark library, not this project's code (built Release, -O2).
+  benchmark::AddCustomContext(
+      "note", "'Library was built as DEBUG' below is about Debian's libbenchmark package, not "
+              "coulomb2d (built Release, -O2): it does not affect the timings of our code");
+  long long repetitions = 1;
+  std::string filter;
+  for (int i = 1; i < n; ++i) {
+    const std::string_view a(args[i]);
+    if (a.starts_with("--benchmark_repetitions="))
+      repetitions = std::max(1LL, std::atoll(std::string(a.substr(24)).c_str()));
+    if (a.starts_with("--benchmark_min_time="))
+      progress.min_time = std::atof(std::string(a.substr(21)).c_str());
+    if (a.starts_with("--benchmark_filter=")) filter = std::string(a.substr(19));
+  }
+  long long selected = 0; // the cases --benchmark_filter selects (a regex; '-' negates it)
+  for (const Case& c : cases) {
+    std::string f = filter;
+    const bool negate = !f.empty() && f[0] == '-';
+    if (negate) f.erase(0, 1);
+    const bool match = f.empty() || f == "all" || std::regex_search(c.name, std::regex(f));
+    selected += match != negate ? 1 : 0;
+  }
+  progress.total = selected * repetitions;
   benchmark::Initialize(&n, args.data());
   if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 2;
   benchmark::RunSpecifiedBenchmarks();
