@@ -37,6 +37,12 @@ target_link_libraries(independent_slow_tests PRIVATE coulomb2d::solver coulomb2d
 gtest_discover_tests(independent_slow_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "independent."
                      PROPERTIES LABELS slow TIMEOUT 900)
 
+# Mutation testing (label mutation, left out of CI and of scripts/test.sh): every deliberate
+# physics bug of mutation/mutants.json must make the CI test command fail (mutation/mutate.py).
+add_test(NAME mutation COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation/mutate.py
+                               --work ${CMAKE_BINARY_DIR}/mutation)
+set_tests_properties(mutation PROPERTIES LABELS mutation TIMEOUT 14400)
+
 add_subdirectory(stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
