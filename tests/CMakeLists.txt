@@ -19,16 +19,17 @@ function(coulomb2d_test_folder area)
                        PROPERTIES LABELS unit TIMEOUT 300)
 endfunction()
 
+# The independent reference (a library in independent/lib, its tests in independent/*.cpp).
+add_subdirectory(independent/lib)
+
 coulomb2d_test_folder(solver)
 coulomb2d_test_folder(scene)
-coulomb2d_test_folder(exact coulomb2d::reference GSL::gsl)
+coulomb2d_test_folder(exact coulomb2d::reference coulomb2d::independent GSL::gsl)
 coulomb2d_test_folder(reference coulomb2d::reference)
 coulomb2d_test_folder(extremes coulomb2d::reference)
 coulomb2d_test_folder(forcing)
 coulomb2d_test_folder(agreement coulomb2d::reference)
 coulomb2d_test_folder(outputs coulomb2d::outputs)
-# The independent reference (a library in independent/lib, its tests in independent/*.cpp).
-add_subdirectory(independent/lib)
 coulomb2d_test_folder(independent coulomb2d::independent coulomb2d::reference)
 # Its larger random set (label slow, left out of CI).
 add_executable(independent_slow_tests independent/slow/random_agreement_test.cpp)

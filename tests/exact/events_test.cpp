@@ -2,10 +2,13 @@
 // reversals, no duplicate events, the chatter bound and the step budget.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "../independent/compare.hpp"
 #include "coulomb2d/exact_model.hpp"
+#include "coulomb2d/reference/free_decay.hpp"
 #include "coulomb2d/solve.hpp"
 #include "helpers.hpp"
 
@@ -47,13 +50,55 @@ TEST(Events, StaticAboveKineticFig8) {
   EXPECT_GT(breakaways, 0);
   // each stick interval runs from a stop to the next breakaway (or the end)
   for (const StickInterval& st : sol.stick_intervals) EXPECT_GT(st.end, st.begin);
-  // with mu_s > mu_k the mass can stop while |F_in| > mu_k: some stop must show it
-  bool above_kinetic = false;
+  // In 2-D the speed reaches zero only where |F_in| < mu_k (a turning stop: the friction exceeds
+  // the input force) unless the motion is collinear (docs/physics.md, the exact law), so on this
+  // non-collinear scene every stop has |F_in| < mu_k, however large mu_s: computed from the
+  // forcing at the event's time and position, not from the recorded friction.
+  double worst = 0.0;
   for (const Event& e : sol.events)
-    if (e.kind == EventKind::stop && norm(s.forcing.value(e.t) - e.position) > 0.3)
-      above_kinetic = true;
-  std::printf("[fig8 events] %d stops, %d breakaways, a stop with mu_k < |F_in| <= mu_s: %s\n",
-              stops, breakaways, above_kinetic ? "yes" : "no");
+    if (e.kind == EventKind::stop) worst = std::max(worst, norm(s.forcing.value(e.t) - e.position));
+  EXPECT_LT(worst, 0.3);
+  std::printf("[fig8 events] %d stops, %d breakaways, largest |F_in| at a stop %.6f (mu_k 0.3)\n",
+              stops, breakaways, worst);
+  // and the whole event sequence, the stick intervals and the final state are those of the
+  // independent reference (tests/independent/compare.hpp: tolerances from both sides' estimates)
+  test::expect_agreement(s, "fig8, 2 periods");
+}
+
+TEST(Events, StaticAboveKineticOnALine) {
+  // Collinear motion is where a mass stops with mu_k < |F_in| <= mu_s and must stick (in 2-D it
+  // stops only below mu_k): free decay (beta = 0) on the line d = (0.6, 0.8) with xi 0.5,
+  // mu_k 0.3, mu_s 0.45 from rest at x0 = (0.4 + mu_k)/q + mu_k, q = exp(-zeta pi/omega_d), so
+  // that the first swing ends at rest at -0.4 d (reference::free_decay_extremes: x1 = -0.4),
+  // where the spring pulls back with |F_in| = 0.4: between mu_k and mu_s, the mass stays. Both
+  // exact solvers: one stop at pi/omega_d at -0.4 d, then rest to the end.
+  const double xi = 0.5, mu_k = 0.3, mu_s = 0.45, zeta = xi / 2, wd = std::sqrt(1 - zeta * zeta);
+  const double q = std::exp(-zeta * test::pi / wd), x0 = (0.4 + mu_k) / q + mu_k;
+  const auto ext = reference::free_decay_extremes(x0, xi, mu_k, mu_s);
+  ASSERT_EQ(ext.size(), 2u);
+  ASSERT_NEAR(ext[1], -0.4, 1e-14);
+  const Vec2 d{0.6, 0.8};
+  Scene s = test::exact_scene(xi, mu_s, mu_k, 0, 0, 0, 0, 0, 0);
+  s.start = make_state(x0 * d, {});
+  s.run.duration = 3 * test::pi / wd;
+  for (const Solution& sol : {solve_exact_event(s, {}), solve_exact_analytic_1d(s, {})}) {
+    ASSERT_TRUE(sol.ok()) << sol.message;
+    ASSERT_EQ(sol.events.size(), 2u) << sol.solver;
+    EXPECT_EQ(sol.events[0].kind, EventKind::breakaway);
+    EXPECT_EQ(sol.events[1].kind, EventKind::stop) << sol.solver;
+    const Event& e = sol.events[1];
+    const double F_in = norm(s.forcing.value(e.t) - e.position);
+    EXPECT_GT(F_in, mu_k) << sol.solver;
+    // the stop: the time and place of the closed form (the 2-D solver at rtol 1e-12: observed
+    // ~1e-13; the 1-D one ~1e-16)
+    EXPECT_NEAR(e.t, test::pi / wd, 1e-11) << sol.solver;
+    EXPECT_NEAR(e.position.x, -0.4 * d.x, 1e-12) << sol.solver;
+    EXPECT_NEAR(e.position.y, -0.4 * d.y, 1e-12) << sol.solver;
+    ASSERT_EQ(sol.stick_intervals.size(), 1u) << sol.solver;
+    EXPECT_EQ(sol.stick_intervals[0].end, sol.t_end);
+    std::printf("[line mu_s 0.45 mu_k 0.3] %s: stop at t %.15f (pi/omega_d %.15f), |F_in| %.6f\n",
+                sol.solver.c_str(), e.t, test::pi / wd, F_in);
+  }
 }
 
 TEST(Events, DecisionAtTheThreshold) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "coulomb2d/solve.hpp"
@@ -40,10 +41,10 @@ Scene decay_scene(double x0, Vec2 dir, double xi, double mu_s, double mu_k, doub
   return s;
 }
 
-// The events of the run: each stop/reversal is an extreme. Tolerance 1e-12: both solvers locate
-// events to ~1e-14 in time; an extreme is where z' = 0, so a time error dt moves it by O(dt^2),
-// and the recursion itself is exact, so 1e-12 leaves two decades for the integration error of
-// the 2-D solver (rtol 1e-12 on an O(1) state).
+// The events of the run: each stop/reversal is an extreme. Tolerance on the extremes 1e-12: an
+// extreme is where z' = 0, so a time error dt moves it by O(dt^2), and the recursion itself is
+// exact, so 1e-12 leaves two decades for the integration error of the 2-D solver (rtol 1e-12 on
+// an O(1) state). The event times: see below.
 void check_decay(const Solution& sol, const Decay& d, Vec2 dir, const char* what) {
   ASSERT_TRUE(sol.ok()) << sol.message;
   // the first event is the breakaway at t = 0; then one stop/reversal per extreme
@@ -62,6 +63,13 @@ void check_decay(const Solution& sol, const Decay& d, Vec2 dir, const char* what
   ASSERT_EQ(sol.stick_intervals.size(), 1u) << what;
   EXPECT_NEAR(dot(sol.stick_intervals.back().position, dir), d.extremes.back(), 1e-12);
   EXPECT_EQ(sol.stick_intervals.back().end, sol.t_end);
+  // The event times against the half-periods n pi/omega_d. The analytic solver's slides are
+  // closed forms and its stops roots of z' refined to ~1e-15: 1e-14 (observed <= 8.9e-16). The
+  // 2-D solver's reversal time errs by its velocity error over the deceleration |F_in| + mu_k
+  // >= mu_k, and the velocity error (rtol 1e-12 on an O(1) state, accumulated over up to 14
+  // slides) reaches ~1e-12: 1e-10 (observed <= 4.8e-12).
+  const bool analytic = std::string(what) == "analytic";
+  EXPECT_LE(worst_t, analytic ? 1e-14 : 1e-10) << what;
   std::printf("[free decay] %-10s %zu extremes, max |dx| = %.2e, max |dt| = %.2e, steps %lld\n",
               what, d.extremes.size(), worst_x, worst_t, static_cast<long long>(sol.stats.steps));
 }
