@@ -51,9 +51,9 @@ TEST(Events, StaticAboveKineticFig8) {
   // each stick interval runs from a stop to the next breakaway (or the end)
   for (const StickInterval& st : sol.stick_intervals) EXPECT_GT(st.end, st.begin);
   // In 2-D the speed reaches zero only where |F_in| < mu_k (a turning stop: the friction exceeds
-  // the input force) unless the motion is collinear (docs/physics.md, the exact law), so on this
-  // non-collinear scene every stop has |F_in| < mu_k, however large mu_s: computed from the
-  // forcing at the event's time and position, not from the recorded friction.
+  // the input force) unless the motion is collinear (docs/physics.md, "The exact isotropic Coulomb
+  // law"), so on this non-collinear scene every stop has |F_in| < mu_k, however large mu_s:
+  // computed from the forcing at the event's time and position, not from the recorded friction.
   double worst = 0.0;
   for (const Event& e : sol.events)
     if (e.kind == EventKind::stop) worst = std::max(worst, norm(s.forcing.value(e.t) - e.position));

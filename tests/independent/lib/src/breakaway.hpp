@@ -1,6 +1,6 @@
 #pragma once
-// The breakaway of a stuck mass (docs/physics.md, the exact law): the first time the input force
-// at rest, |F(t) - q|, rises above static friction mu_s.
+// The breakaway of a stuck mass (docs/physics.md, "The exact isotropic Coulomb law"): the first
+// time the input force at rest, |F(t) - q|, rises above static friction mu_s.
 #include <cstdint>
 #include <optional>
 

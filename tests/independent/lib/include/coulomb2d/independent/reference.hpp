@@ -1,13 +1,14 @@
 #pragma once
 // An independent reference for whole 2-D stick-slip orbits of the exact isotropic Coulomb law
-// (docs/physics.md, "The exact law"): a second implementation that shares no code with the
-// project's solvers. It reads a coulomb2d::Scene as plain data (the system coefficients, the
-// harmonic terms of each axis, the start state) and calls no solver function: its own forcing
+// (docs/physics.md, "The exact isotropic Coulomb law"): a second implementation that shares no code
+// with the project's solvers. It reads a coulomb2d::Scene as plain data (the system coefficients,
+// the harmonic terms of each axis, the start state) and calls no solver function: its own forcing
 // sums, its own integrator (GSL's implicit Bulirsch-Stoer stepper bsimp, Bader-Deuflhard, with
 // an analytic Jacobian), its own stop, stick and breakaway logic, its own event location
 // (Illinois regula falsi on re-integrated single steps: GSL's steppers have no dense output).
-// tests/independent/no_shared_code.cmake checks with nm that the library defines and uses no
-// symbol of the solver library.
+// tests/independent/no_shared_code.py (ctest independent.NoSharedCode) checks with nm that the
+// library defines and uses no symbol of the solver library, and that its sources include no
+// solver header and use none of the solver's inline helpers.
 //
 // The method (unlike the event solver's slides in t with an approach phase):
 //  - A slide is integrated as a whole in the Sundman time sigma, dt = |v| dsigma, with the
