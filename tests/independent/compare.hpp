@@ -11,8 +11,9 @@
 // dense output's accuracy, which the two exact runs share and so cannot estimate: the largest
 // difference between the Hermite interpolant and the solver's own samples at the midpoints would
 // need a finer grid, so the allowance is measured: analyse()'s max|x| against the reference's
-// located extremes differs by at most 2.4e-13 on Figs. 6-8 and 1.2e-12 on the random scenes
-// (printed; both sides' estimates included), and 2e-12 is allowed (the dense output's error is
+// located extremes differs by at most 2.4e-13 on Figs. 6-8, 1.2e-12 on the 3 random scenes of
+// the unit set and 6.1e-12 on the 150 of the slow set (printed; there the tolerance was 9.7e-12
+// through both sides' estimates), and 2e-12 is allowed (the dense output's error is
 // ~h^6 x^(6)/720 with h = T/64: a smoothness bound, not a tolerance).
 #include <gtest/gtest.h>
 
