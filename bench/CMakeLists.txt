@@ -1,6 +1,11 @@
 # Work-precision benchmarks (issue 6): Google Benchmark executable `work_precision`, the plotting
 # script plot.py (stdlib + gnuplot) and the ctest smoke run `bench_smoke` (label benchmark).
 find_package(benchmark REQUIRED)
+# The truth of Figs. 6 and 7-left is the independent reference (tests/independent/lib): added here
+# when the tests are not built.
+if(NOT TARGET coulomb2d_independent)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/independent/lib ${CMAKE_BINARY_DIR}/independent-lib)
+endif()
 add_executable(work_precision work_precision.cpp)
 target_link_libraries(work_precision PRIVATE coulomb2d::solver coulomb2d::reference coulomb2d::independent
                       benchmark::benchmark coulomb2d_warnings)

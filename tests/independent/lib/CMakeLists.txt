@@ -10,7 +10,9 @@ target_link_libraries(coulomb2d_independent PUBLIC GSL::gsl PRIVATE coulomb2d_wa
 
 # It shares no code with the solver: no solver symbol in the archive, no solver header or inline
 # helper in its sources (no_shared_code.py).
-add_test(NAME independent.NoSharedCode
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/../no_shared_code.py
-                 $<TARGET_FILE:coulomb2d_independent> ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(independent.NoSharedCode PROPERTIES LABELS unit TIMEOUT 60)
+if(COULOMB2D_BUILD_TESTS)
+  add_test(NAME independent.NoSharedCode
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/../no_shared_code.py
+                   $<TARGET_FILE:coulomb2d_independent> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(independent.NoSharedCode PROPERTIES LABELS unit TIMEOUT 60)
+endif()
