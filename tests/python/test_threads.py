@@ -1,5 +1,6 @@
 """solve/run release the GIL: Python threads run while a scene is solved, and threads solving
 at once give the numbers of a serial run."""
+import sys
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -7,7 +8,7 @@ from concurrent.futures import ThreadPoolExecutor
 import coulomb2d
 
 FIG6 = "reproductions/scenes/fig6.toml"
-LONG = dict(model="exact", periods=400)  # about 0.4 s of CPU
+LONG = dict(model="exact", periods=1200)  # about 1.2 s of CPU
 
 
 def test_threads_give_the_serial_numbers():
@@ -21,7 +22,10 @@ def test_threads_give_the_serial_numbers():
 
 def test_the_gil_is_released():
     """A Python thread counts while the main thread solves: with the GIL held it would get at
-    most a few switch intervals (5 ms each) of a run that lasts ~0.4 s."""
+    most a few switch intervals (sys.getswitchinterval(), 5 ms; a GIL-holding C loop of 2.6 s in
+    the solve's place let it count for 3) of a run that lasts ~1.2 s. The bound asks for ten
+    switch intervals' worth of counting, not a share of the run: on a loaded machine the
+    operating system, not the GIL, decides how much the thread runs."""
     count = 0
     stop = threading.Event()
 
@@ -41,5 +45,5 @@ def test_the_gil_is_released():
     stop.set()
     t.join()
     rate = before / 0.05  # counts per second with the thread alone
-    assert elapsed > 0.1, elapsed  # the scene is long enough for the test to mean something
-    assert during > 0.2 * rate * elapsed, (during, rate, elapsed)
+    assert elapsed > 0.3, elapsed  # the scene is long enough for the test to mean something
+    assert during > 10 * sys.getswitchinterval() * rate, (during, rate, elapsed)
