@@ -13,6 +13,7 @@ set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefin
 get_target_property(toml_includes tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
 add_executable(scene_fuzz ${CMAKE_CURRENT_LIST_DIR}/scene_fuzz.cpp
                ${PROJECT_SOURCE_DIR}/solver/src/scene_file.cpp
+               ${PROJECT_SOURCE_DIR}/solver/src/toml_guard.cpp
                ${PROJECT_SOURCE_DIR}/solver/src/scene.cpp
                ${PROJECT_SOURCE_DIR}/solver/src/forcing.cpp)
 target_include_directories(scene_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/solver/include)

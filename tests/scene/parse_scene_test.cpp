@@ -5,6 +5,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "coulomb2d/scene_file.hpp"
 
@@ -492,4 +493,83 @@ TEST(ParseScene, KeysThatCannotBeBareAreQuoted) {
   EXPECT_EQ(error_key("'' = 0.5\n"), "\"\"");
   EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"mu k\" = 1\n"), "system.\"mu k\"");
   EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"mu.k\" = 1\n"), "system.\"mu.k\"");
+}
+
+// Found by fuzzing (the quote guard assumed every '"' opens a string): a quote right after a value
+// is part of the bare value as toml++ looks ahead for the value's end, so non-ASCII after it is
+// outside any string, and is refused before toml++ sees it.
+TEST(ParseScene, QuoteAfterAValueOpensNoString) {
+  for (const std::string& text : std::vector<std::string>{
+           "u=0\"\xC3\xBC", "[system]\nmu_k = 0.4\"\xC3\xBC\"\n", "a = [1, 2\"\xC3\xBC\"]\n",
+           "a = {b = 1\"\xC3\xBC\"}\n", "a = tru\"\xC3\xBC\n", "a = 1979-05-27\"\xC3\xBC\"\n"}) {
+    const std::string what = error_text(text);
+    EXPECT_EQ(error_key(text), "(syntax)") << text;
+    EXPECT_NE(what.find("a non-ASCII character outside a string or comment"), std::string::npos)
+        << what;
+  }
+  EXPECT_EQ(error_text("u=0\"\xC3\xBC").rfind("test.toml:1:5: (syntax)", 0), 0u);
+  // Not TOML, but ASCII to the line's end: toml++ reports it, and sees nothing after that line.
+  const std::string ascii = error_text("[system]\nmu_k = 0.4 \"x\"\n\xC3\xBC\n");
+  EXPECT_EQ(ascii.rfind("test.toml:2:", 0), 0u) << ascii;
+  EXPECT_NE(ascii.find("not valid TOML"), std::string::npos) << ascii;
+  // Non-ASCII later on the line of a syntax error: refused by the lexer at the error.
+  const std::string later = error_text("[system]\nmu_k = 0.4 x # \xC3\xBC\n");
+  EXPECT_EQ(later.rfind("test.toml:2:12: (syntax): not valid TOML: expected the end of the line "
+                        "after a value, saw 'x'",
+                        0),
+            0u)
+      << later;
+}
+
+// The lexer reads TOML as TOML: valid text with non-ASCII in every place where TOML allows it
+// reaches the scene rules (the errors below are the reader's, not syntax errors).
+TEST(ParseScene, TheLexerAcceptsValidToml) {
+  const std::string ok = "\xEF\xBB\xBF# \xC3\xBC\r\n"
+                         "title = '''\n\xC3\xBC ''quoted'' '''  # \xC3\xBC\r\n"
+                         "[ system ]   # \xC3\xA9\n"
+                         "\"mu_k\" = 0.4\n"
+                         "system2 = 1\n";
+  EXPECT_EQ(error_key(ok), "system.system2");
+  // Arrays over several lines with comments, inline tables, quoted keys with dots in them, a
+  // dotted key with blanks around the dots, a date-time with a space, multi-line strings with
+  // quotes and escapes before their end.
+  EXPECT_EQ(error_key("[system]\nmu_k = 0.1\n[forcing . \"x\"]\nharmonics = [ # \xC3\xBC\n"
+                      "  { beta = 0.4, \"Omega\" = 0.3 }, # \xC3\xA9\n"
+                      "  {beta=1,Omega=2,phi=3},\n]\n"),
+            "");
+  EXPECT_EQ(error_key("title = 1979-05-27 07:32:00Z # \xC3\xBC\n"), "title");
+  EXPECT_EQ(error_key("title = \"\"\"\xC3\xBC \"\" \\\"\"\"\"\"\n[system]\nmu_k = 0\n"), "");
+  EXPECT_EQ(error_key("title = \"\xC3\xBC \\\" # [ {\"\n[system]\nmu_k = 0\n\"a.b\" = 1\n"),
+            "system.\"a.b\"");
+  EXPECT_EQ(error_key("[[system]]\nmu_k = 0\n"), "system");
+}
+
+// Found by a hostile user: a key dotted 4 000 - 400 000 levels deep overflowed toml++'s stack
+// (it recurses once per level). Depth (key segments plus array levels) is bounded before parsing.
+TEST(ParseScene, DeepNestingIsRefusedBeforeParsing) {
+  const auto dotted = [](int n) {
+    std::string k = "a";
+    for (int i = 1; i < n; ++i) k += ".a";
+    return k;
+  };
+  const std::string deep = "nested deeper than 16 levels";
+  for (const std::string& text : std::vector<std::string>{
+           dotted(17) + " = 1\n", dotted(400'000) + " = 1\n", "[" + dotted(17) + "]\n",
+           "[[" + dotted(16) + "]]\n", "[" + dotted(10) + "]\n" + dotted(7) + " = 1\n",
+           "a = " + std::string(16, '[') + std::string(16, ']') + "\n",
+           "a = [{b = [{c = [{d = [{e = [{f = [{g = [{h = [{i = 1}]}]}]}]}]}]}]}]\n"}) {
+    EXPECT_EQ(error_key(text), "(syntax)") << text.substr(0, 60);
+    EXPECT_NE(error_text(text).find(deep), std::string::npos) << error_text(text);
+  }
+  // Refused at the first segment too deep.
+  EXPECT_EQ(error_text(dotted(400'000) + " = 1\n").rfind("test.toml:1:33: (syntax)", 0), 0u);
+  // 16 levels are not too deep (and then an unknown key).
+  EXPECT_EQ(error_key(dotted(16) + " = 1\n"), "a");
+  EXPECT_EQ(error_key("a = " + std::string(15, '[') + std::string(15, ']') + "\n"), "a");
+}
+
+TEST(ParseScene, RefusesHugeTextUnparsed) {
+  const std::string text = "[system]\nmu_k = 0.1\n" + std::string(c2::scene_max_file_bytes, '#');
+  EXPECT_EQ(error_key(text), "(file)");
+  EXPECT_NE(error_text(text).find("larger than 1024 KiB"), std::string::npos);
 }

@@ -40,6 +40,9 @@ inline constexpr double scene_max_magnitude = 1e12;
 inline constexpr double scene_max_run_time = 1e9;
 /// Scene files larger than this are refused unread (a scene is a few hundred bytes).
 inline constexpr std::size_t scene_max_file_bytes = 1u << 20;
+/// Key segments plus array levels (`forcing.x.harmonics[0].beta` is 5): deeper text is refused
+/// before it is parsed (the TOML library recurses once per level).
+inline constexpr int scene_max_depth = 16;
 
 /// Reads and validates a scene file. Throws SceneError on any bad input.
 Scene read_scene(const std::filesystem::path& file);
