@@ -15,6 +15,7 @@ add_executable(scene_fuzz ${CMAKE_CURRENT_LIST_DIR}/scene_fuzz.cpp
                ${PROJECT_SOURCE_DIR}/solver/src/scene_file.cpp
                ${PROJECT_SOURCE_DIR}/solver/src/toml_guard.cpp
                ${PROJECT_SOURCE_DIR}/solver/src/scene.cpp
+               ${PROJECT_SOURCE_DIR}/solver/src/series_csv.cpp
                ${PROJECT_SOURCE_DIR}/solver/src/forcing.cpp)
 target_include_directories(scene_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/solver/include)
 target_include_directories(scene_fuzz SYSTEM PRIVATE ${toml_includes})
@@ -22,6 +23,15 @@ target_compile_definitions(scene_fuzz PRIVATE TOML_HEADER_ONLY=1)
 target_compile_options(scene_fuzz PRIVATE ${fuzz_flags})
 target_link_options(scene_fuzz PRIVATE ${fuzz_flags})
 target_link_libraries(scene_fuzz PRIVATE coulomb2d_warnings)
+
+# The series reader (CSV text -> Series), the same way.
+add_executable(series_fuzz ${CMAKE_CURRENT_LIST_DIR}/series_fuzz.cpp
+               ${PROJECT_SOURCE_DIR}/solver/src/series_csv.cpp
+               ${PROJECT_SOURCE_DIR}/solver/src/forcing.cpp)
+target_include_directories(series_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/solver/include)
+target_compile_options(series_fuzz PRIVATE ${fuzz_flags})
+target_link_options(series_fuzz PRIVATE ${fuzz_flags})
+target_link_libraries(series_fuzz PRIVATE coulomb2d_warnings)
 
 # A bounded run under ctest (label `fuzz`), seeded with the invalid-scene corpus.
 set(fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus)

@@ -2,35 +2,51 @@
 #include "coulomb2d/forcing.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <numbers>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace coulomb2d {
 
-Series::Series(std::vector<double> t, std::vector<double> F, Interpolation interpolation)
-    : t_(std::move(t)), F_(std::move(F)), interpolation_(interpolation) {
-  if (t_.size() != F_.size() || t_.size() < 2)
-    throw std::invalid_argument("a series needs at least two (t, F) rows");
-  for (std::size_t i = 0; i < t_.size(); ++i) {
-    if (!std::isfinite(t_[i]) || !std::isfinite(F_[i]))
-      throw std::invalid_argument("non-finite value in row " + std::to_string(i + 1));
-    if (i > 0 &&
-        (t_[i] < t_[i - 1] || (interpolation_ == Interpolation::cubic && t_[i] == t_[i - 1])))
-      throw std::invalid_argument("times must " +
-                                  std::string(interpolation_ == Interpolation::cubic
-                                                  ? "increase strictly (cubic)"
-                                                  : "not decrease") +
-                                  ": row " + std::to_string(i + 1));
-    if (i > 1 && t_[i] == t_[i - 1] && t_[i - 1] == t_[i - 2])
-      throw std::invalid_argument("a time appears three times: row " + std::to_string(i + 1));
+std::optional<Series::Problem> Series::problem(const std::vector<double>& t,
+                                               const std::vector<double>& F,
+                                               Interpolation interpolation) {
+  if (t.size() != F.size()) return Problem{0, "the times and the values differ in number"};
+  if (t.size() < 2) return Problem{0, "a series needs at least two samples"};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i])) return Problem{i, "the time is not a finite number"};
+    if (!std::isfinite(F[i])) return Problem{i, "the value is not a finite number"};
+    if (i > 0 && t[i] < t[i - 1]) return Problem{i, "the time decreases (times must not decrease)"};
+    if (i > 0 && interpolation == Interpolation::cubic && t[i] == t[i - 1])
+      return Problem{i, "the time repeats (cubic interpolation needs increasing times; a step of "
+                        "F, a repeated time, needs linear interpolation)"};
+    if (i > 1 && t[i] == t[i - 1] && t[i - 1] == t[i - 2])
+      return Problem{i, "the time appears three times (a step of F repeats it once)"};
   }
-  if (t_.front() == t_.back()) throw std::invalid_argument("the series spans no time");
+  if (t.front() == t.back()) return Problem{t.size() - 1, "the series spans no time"};
+  return std::nullopt;
+}
+
+namespace {
+std::string number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+} // namespace
+
+Series::Series(std::vector<double> t, std::vector<double> F, Interpolation interpolation,
+               Extension extension)
+    : t_(std::move(t)), F_(std::move(F)), interpolation_(interpolation), extension_(extension) {
+  if (const auto p = problem(t_, F_, interpolation_))
+    throw std::invalid_argument(
+        "sample " + std::to_string(p->index + 1) +
+        (p->index < t_.size() ? " (t = " + number(t_[p->index]) + ")" : std::string()) + ": " +
+        p->why);
   if (interpolation_ == Interpolation::cubic) {
     // Natural cubic spline: M_0 = M_n = 0, and for the inner knots
     // h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (d_i - d_{i-1}), d_i = dF_i / h_i
@@ -51,6 +67,20 @@ Series::Series(std::vector<double> t, std::vector<double> F, Interpolation inter
   }
 }
 
+std::string_view to_string(Series::Extension e) {
+  switch (e) {
+  case Series::Extension::none:
+    return "none";
+  case Series::Extension::hold:
+    return "hold";
+  case Series::Extension::zero:
+    return "zero";
+  case Series::Extension::periodic:
+    return "periodic";
+  }
+  return "?";
+}
+
 std::size_t Series::interval(double t) const {
   // The interval [t_i, t_{i+1}] of positive length holding t; right-continuous at a step.
   auto it = std::upper_bound(t_.begin(), t_.end(), t);
@@ -60,7 +90,16 @@ std::size_t Series::interval(double t) const {
   return i;
 }
 
-double Series::value(double t) const {
+double Series::wrap(double t) const {
+  // t_0 + ((t - t_0) mod P) in [t_0, t_n); fmod is exact, the two subtractions round.
+  const double P = t_.back() - t_.front();
+  double r = std::fmod(t - t_.front(), P);
+  if (r < 0) r += P;
+  const double w = t_.front() + r;
+  return w < t_.back() ? w : t_.front();
+}
+
+double Series::inside(double t) const {
   if (t <= t_.front()) return F_.front();
   if (t >= t_.back()) return F_.back();
   const std::size_t i = interval(t);
@@ -71,7 +110,7 @@ double Series::value(double t) const {
   return F;
 }
 
-double Series::rate(double t) const {
+double Series::inside_rate(double t) const {
   if (t < t_.front() || t > t_.back()) return 0.0;
   const std::size_t i = interval(t);
   const double h = t_[i + 1] - t_[i], a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
@@ -79,6 +118,39 @@ double Series::rate(double t) const {
   if (interpolation_ == Interpolation::cubic)
     dF += (-(3 * a * a - 1) * M_[i] + (3 * b * b - 1) * M_[i + 1]) * h / 6.0;
   return dF;
+}
+
+double Series::value(double t) const {
+  if (extension_ == Extension::zero && (t < t_.front() || t > t_.back())) return 0.0;
+  // Periodic: right-continuous at the joins, so F(t_n) = F_0 as at every later join.
+  if (extension_ == Extension::periodic && (t < t_.front() || t >= t_.back()))
+    return inside(wrap(t));
+  return inside(t); // none and hold: the end values hold
+}
+
+double Series::rate(double t) const {
+  if (extension_ == Extension::periodic && (t < t_.front() || t >= t_.back()))
+    return inside_rate(wrap(t));
+  return inside_rate(t);
+}
+
+double Series::next_breakpoint(double t) const {
+  const auto first_after = [&](double x) -> std::size_t {
+    return static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), x) - t_.begin());
+  };
+  if (extension_ != Extension::periodic || t < t_.front()) {
+    const std::size_t i = first_after(t);
+    return i < t_.size() ? t_[i] : std::numeric_limits<double>::infinity();
+  }
+  // The repeat k that holds t: its sample times are t_i + k P.
+  const double P = t_.back() - t_.front();
+  double k = std::floor((t - t_.front()) / P);
+  for (int attempt = 0; attempt < 3; ++attempt, k += 1.0) {
+    const double shift = k * P;
+    for (std::size_t i = first_after(t - shift); i < t_.size(); ++i)
+      if (t_[i] + shift > t) return t_[i] + shift; // rounding: check the sum itself
+  }
+  return std::numeric_limits<double>::infinity(); // unreachable for finite t
 }
 
 double Series::amplitude_bound() const {
@@ -91,7 +163,8 @@ double Series::amplitude_bound() const {
     for (std::size_t i = 0; i + 1 < t_.size(); ++i) {
       const double h = t_[i + 1] - t_[i], delta = h / 64.0;
       double sampled = 0.0;
-      for (int k = 0; k <= 64; ++k) sampled = std::max(sampled, std::abs(value(t_[i] + delta * k)));
+      for (int k = 0; k <= 64; ++k)
+        sampled = std::max(sampled, std::abs(inside(t_[i] + delta * k)));
       const double K = std::max(std::abs(M_[i]), std::abs(M_[i + 1]));
       m = std::max(m, sampled + K * delta * delta / 8.0);
     }
@@ -104,42 +177,6 @@ double Series::min_spacing() const {
   for (std::size_t i = 0; i + 1 < t_.size(); ++i)
     if (t_[i + 1] > t_[i]) h = std::min(h, t_[i + 1] - t_[i]);
   return h;
-}
-
-Series read_series_csv(const std::filesystem::path& file, Series::Interpolation interpolation) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read the series file");
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(file.string() + ": empty series file");
-  std::vector<double> t, F;
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    std::istringstream row(line);
-    std::string a, b, extra;
-    if (!std::getline(row, a, ',') || !std::getline(row, b, ',') || std::getline(row, extra, ','))
-      throw std::runtime_error(file.string() + ":" + std::to_string(number) +
-                               ": expected two columns t,F");
-    try {
-      std::size_t pa = 0, pb = 0;
-      const double ta = std::stod(a, &pa), Fb = std::stod(b, &pb);
-      if (a.find_first_not_of(" \t", pa) != std::string::npos ||
-          b.find_first_not_of(" \t", pb) != std::string::npos)
-        throw std::invalid_argument("trailing characters");
-      t.push_back(ta);
-      F.push_back(Fb);
-    } catch (const std::exception&) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(number) +
-                               ": not two numbers: '" + line + "'");
-    }
-  }
-  try {
-    return Series(std::move(t), std::move(F), interpolation);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
-  }
 }
 
 double AxisForcing::value(double t) const {
@@ -217,14 +254,12 @@ const std::vector<double>& AxisForcing::breakpoints() const {
   return series_ ? series_->times() : none;
 }
 
+double AxisForcing::next_breakpoint(double t) const {
+  return series_ ? series_->next_breakpoint(t) : std::numeric_limits<double>::infinity();
+}
+
 double Forcing::next_breakpoint(double t) const {
-  double next = std::numeric_limits<double>::infinity();
-  for (const AxisForcing* a : {&x, &y}) {
-    const auto& b = a->breakpoints();
-    auto it = std::upper_bound(b.begin(), b.end(), t);
-    if (it != b.end()) next = std::min(next, *it);
-  }
-  return next;
+  return std::min(x.next_breakpoint(t), y.next_breakpoint(t));
 }
 
 std::vector<double> AxisForcing::frequencies() const {

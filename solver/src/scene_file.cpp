@@ -9,6 +9,7 @@
 
 #include <toml++/toml.h>
 
+#include "coulomb2d/series_csv.hpp"
 #include "toml_guard.hpp"
 
 #include <algorithm>
@@ -56,8 +57,8 @@ const std::string resultant_allowed = "one of \"consistent\", \"literal\"";
 const std::vector<std::string> top_keys{"title", "system", "forcing", "start", "run"};
 const std::vector<std::string> system_keys{"xi", "xi_x", "xi_y", "mu_s", "mu_k"};
 const std::vector<std::string> forcing_keys{"x", "y"};
-const std::vector<std::string> axis_keys{"beta",      "Omega",  "phi",
-                                         "harmonics", "series", "interpolation"};
+const std::vector<std::string> axis_keys{"beta",   "Omega",  "phi",           "harmonics",
+                                         "series", "column", "interpolation", "extend"};
 const std::vector<std::string> term_keys{"beta", "Omega", "phi"};
 const std::vector<std::string> start_keys{"x", "y", "vx", "vy"};
 const std::vector<std::string> run_keys{"model",
@@ -429,13 +430,26 @@ void validate(const Scene& s, const Context& c) {
                "); at most 1e9 time units are allowed: lower run.periods or run.period, or give "
                "run.duration",
            periods_allowed);
-  for (int a = 0; a < 2; ++a)
-    if (const Series* ser = axes[a]->series(); ser && !(length <= ser->end()))
+  // A series must cover the run, t = 0 ... length, unless the scene extends it.
+  for (int a = 0; a < 2; ++a) {
+    const Series* ser = axes[a]->series();
+    if (!ser || ser->extension() != Series::Extension::none) continue;
+    const std::string axis = a == 0 ? "forcing.x" : "forcing.y";
+    const std::string extend =
+        "give " + axis + ".extend = \"hold\" (its end values), \"zero\" or \"periodic\"";
+    const std::string span = "t = " + number_text(ser->begin()) + " ... " + number_text(ser->end());
+    if (ser->begin() > 0)
+      c.fail(axis + ".series",
+             ": the series starts at t = " + number_text(ser->begin()) +
+                 ", after the run starts (t = 0); " + extend + ", or start the series at t <= 0",
+             "a series that covers the run, t = 0 ... its end, or " + axis + ".extend");
+    if (!(length <= ser->end()))
       c.fail(r.duration ? "run.duration" : "run.periods",
-             ": the run lasts " + number_text(length) + " time units, longer than the series of " +
-                 (a == 0 ? "forcing.x" : "forcing.y") +
-                 " (it ends at t = " + number_text(ser->end()) + ")",
-             "a run no longer than the forcing series");
+             ": the run lasts " + number_text(length) + " time units (t = 0 ... " +
+                 number_text(length) + "), longer than the series of " + axis + " (" + span +
+                 "); shorten the run or " + extend,
+             "a run no longer than the forcing series, or " + axis + ".extend");
+  }
   const Method m = effective_method(r);
   if ((m == Method::rk4 || m == Method::moreau) && !(r.dt <= length))
     c.fail("run.dt",
@@ -448,34 +462,77 @@ void validate(const Scene& s, const Context& c) {
 
 AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path, bool& syntax) {
   check_keys(c, t, path, "[" + path + "]", axis_keys);
-  // A time series (issue 9): series = "F.csv" (relative to the scene file), interpolation =
-  // "linear" (default) or "cubic"; it stands alone on its axis.
-  const std::string series_allowed = "a CSV file name (header line, then rows t,F)";
+  // A time series: series = "F.csv" (relative to the scene file), the column of F when the file
+  // has several, the interpolation, the extension beyond the samples; it stands alone on its axis.
+  const std::string series_allowed =
+      "a CSV file name (rows t,F or t,F1,F2,...; docs/scene-files.md)";
+  const std::string column_allowed =
+      "a column of the series file: its header name (a string) or its number (2 for the first "
+      "column after the time)";
+  const std::string extend_allowed = "one of \"hold\", \"zero\", \"periodic\"";
   const auto series = string(c, t, path, "series", series_allowed);
   const auto how = string(c, t, path, "interpolation", "\"linear\" or \"cubic\"");
-  if (how && !series)
-    c.fail(dotted(path, "interpolation"), ": applies to a time series; give series = \"F.csv\"",
-           "only with series");
+  const auto extend = string(c, t, path, "extend", extend_allowed);
+  const toml::node* column = t.get("column");
+  for (const auto& [k, given] : {std::pair{"interpolation", how.has_value()},
+                                 {"column", column != nullptr},
+                                 {"extend", extend.has_value()}})
+    if (given && !series)
+      c.fail(dotted(path, k), ": applies to a time series; give series = \"F.csv\"",
+             "only with series");
   if (series) {
     const std::string key = dotted(path, "series");
-    for (const char* k : {"beta", "Omega", "phi", "harmonics"})
+    for (const char* k : {"beta", "Omega", "phi", "phi_deg", "harmonics"})
       if (t.get(k))
         c.fail(key,
                std::string(": a time series cannot be combined with ") + k + " in [" + path + "]",
                "series alone");
-    Series::Interpolation interp = Series::Interpolation::linear;
+    SeriesFile src;
     if (how && *how == "cubic") {
-      interp = Series::Interpolation::cubic;
+      src.interpolation = Series::Interpolation::cubic;
     } else if (how && *how != "linear") {
-      c.fail(dotted(path, "interpolation"),
-             " = \"" + printable(*how, 64) + "\": must be \"linear\" or \"cubic\"",
-             "linear | cubic");
+      bad_name(c, dotted(path, "interpolation"), *how, {"linear", "cubic"},
+               "one of \"linear\", \"cubic\"");
     }
-    std::filesystem::path file = *series;
-    if (file.is_relative() && !c.file.empty())
-      file = std::filesystem::path(c.file).parent_path() / file;
+    if (extend) {
+      if (*extend == "hold")
+        src.extension = Series::Extension::hold;
+      else if (*extend == "zero")
+        src.extension = Series::Extension::zero;
+      else if (*extend == "periodic")
+        src.extension = Series::Extension::periodic;
+      else
+        bad_name(c, dotted(path, "extend"), *extend, {"hold", "zero", "periodic"}, extend_allowed);
+    }
+    const std::string column_key = dotted(path, "column");
+    if (column) {
+      c.note(column_key, column->source());
+      if (const auto* name = column->as_string()) {
+        src.column_name = name->get();
+        if (src.column_name.empty())
+          c.fail(column_key, " = \"\": must be " + column_allowed, column_allowed);
+      } else if (const auto* i = column->as_integer()) {
+        if (i->get() < 1 || i->get() > 1'000'000)
+          c.fail(column_key, " = " + std::to_string(i->get()) + ": must be " + column_allowed,
+                 column_allowed);
+        src.column_number = static_cast<int>(i->get());
+      } else {
+        wrong_type(c, column_key, *column, column_allowed);
+      }
+    }
+    src.file = *series;
+    if (src.file.is_relative() && !c.file.empty())
+      src.file = std::filesystem::path(c.file).parent_path() / src.file;
     try {
-      return AxisForcing({}, std::make_shared<const Series>(read_series_csv(file, interp)));
+      return AxisForcing({}, std::make_shared<const Series>(read_series_csv(src)));
+    } catch (const SeriesError& e) {
+      if (e.about_column()) {
+        if (!column) c.note(column_key, t.source());
+        c.fail(column_key,
+               (column ? " = " + value_text(*column) : std::string(": missing")) + ": " + e.what(),
+               column_allowed);
+      }
+      c.fail(key, " = \"" + printable(*series, 200) + "\": " + e.what(), series_allowed);
     } catch (const std::exception& e) {
       c.fail(key, " = \"" + printable(*series, 200) + "\": " + e.what(), series_allowed);
     }

@@ -15,13 +15,14 @@ constexpr double pi = std::numbers::pi;
 namespace {
 
 std::shared_ptr<const Series> sampled(double beta, double Omega, double phi, double t_end, int n,
-                                      Series::Interpolation how) {
+                                      Series::Interpolation how,
+                                      Series::Extension extend = Series::Extension::none) {
   std::vector<double> t, F;
   for (int i = 0; i <= n; ++i) {
     t.push_back(t_end * i / n);
     F.push_back(beta * std::cos(Omega * t.back() + phi));
   }
-  return std::make_shared<Series>(t, F, how);
+  return std::make_shared<Series>(t, F, how, extend);
 }
 
 // Fig. 6's scene over one period, harmonic or sampled with n points.
@@ -100,4 +101,54 @@ TEST(SeriesForcing, AStepInTheForcingIsABreakaway) {
   ASSERT_FALSE(sol.events.empty());
   EXPECT_EQ(sol.events.front().kind, EventKind::breakaway);
   EXPECT_NEAR(sol.events.front().t, 5.0, 1e-12);
+}
+
+TEST(SeriesForcing, PeriodicExtensionRepeatsTheSampledPeriod) {
+  // One period of Fig. 6's forcing, sampled at n points and extended periodically, drives three
+  // periods: the exact model's final position matches the harmonic run to the linear
+  // interpolation's O(h^2) (h = T / n), as for a series sampled over all three periods. The joins
+  // are breakpoints (the solver stops there); F(t_n) = F(t_0) up to rounding, so no step.
+  const double T = 2 * pi / 0.2;
+  const auto run = [&](int n) {
+    Scene s = fig6(Model::exact, 0, Series::Interpolation::linear);
+    s.run.periods = 3;
+    const State a = solve(s, {}).samples.back().state;
+    s.forcing.x = AxisForcing({}, sampled(0.5, 0.2, 0.0, T, n, Series::Interpolation::linear,
+                                          Series::Extension::periodic));
+    s.forcing.y = AxisForcing({}, sampled(0.5, 0.2, pi / 4, T, n, Series::Interpolation::linear,
+                                          Series::Extension::periodic));
+    const Solution sol = solve(s, {});
+    EXPECT_TRUE(sol.ok()) << sol.message;
+    const State b = sol.samples.back().state;
+    return std::hypot(a[ix] - b[ix], a[iy] - b[iy]);
+  };
+  const double e1 = run(256), e2 = run(512);
+  std::printf("periodic linear: error %.3g -> %.3g, order %.2f\n", e1, e2, std::log2(e1 / e2));
+  EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.3);
+  EXPECT_LT(e2, 1e-3);
+}
+
+TEST(SeriesForcing, ZeroExtensionIsRestBeforeTheSeries) {
+  // F = 0 until the series starts at t = 5 (a push of 0.6 > mu_s = 0.4 from then on): the mass
+  // stays exactly at the origin until t = 5, breaks away at t = 5, and moves after it.
+  Scene s;
+  s.system.xi_x = s.system.xi_y = 0.5;
+  s.system.mu_k = 0.3;
+  s.system.mu_s = 0.4;
+  s.forcing.x = AxisForcing(
+      {}, std::make_shared<Series>(std::vector<double>{5.0, 20.0}, std::vector<double>{0.6, 0.6},
+                                   Series::Interpolation::linear, Series::Extension::zero));
+  s.forcing.y = AxisForcing::harmonic(0.1, 1.0, 0.0); // |F| < mu_s: no motion alone
+  s.run.model = Model::exact;
+  s.run.duration = 10.0;
+  const Solution sol = solve(s, {});
+  ASSERT_TRUE(sol.ok()) << sol.message;
+  ASSERT_FALSE(sol.events.empty());
+  EXPECT_EQ(sol.events.front().kind, EventKind::breakaway);
+  EXPECT_NEAR(sol.events.front().t, 5.0, 1e-12);
+  for (const Sample& x : sol.samples)
+    if (x.t < 5.0) {
+      ASSERT_EQ(x.state, (State{0, 0, 0, 0})) << x.t;
+    }
+  EXPECT_GT(std::abs(sol.samples.back().state[ix]), 0.1);
 }

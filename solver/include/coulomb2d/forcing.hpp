@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "coulomb2d/vec2.hpp"
@@ -18,36 +20,52 @@ struct Harmonic {
 
 /// A sampled forcing F(t_i) = F_i (a time series), interpolated linearly (default) or with a
 /// natural cubic spline. Linear interpolation allows a repeated time, t_i == t_{i+1}: a step of
-/// F at t_i (right-continuous). Outside [t_0, t_n] the end values hold (scenes refuse runs that
-/// outlast the series).
+/// F at t_i (right-continuous). Outside [t_0, t_n] the extension decides: none (the end values
+/// hold, and scenes refuse runs the series does not cover), hold, zero, or periodic (period
+/// t_n - t_0; at t_0 + k (t_n - t_0) the value is F_0, so F steps there unless F_n = F_0).
 class Series {
 public:
   enum class Interpolation { linear, cubic };
-  /// Throws std::invalid_argument when t is not non-decreasing (strictly increasing for cubic),
-  /// has fewer than 2 points, or holds a non-finite value.
-  Series(std::vector<double> t, std::vector<double> F, Interpolation interpolation);
+  enum class Extension { none, hold, zero, periodic };
+  /// What is wrong with the samples: the index of the first offending sample (from 0) and why.
+  struct Problem {
+    std::size_t index;
+    std::string why;
+  };
+  /// Throws std::invalid_argument ("sample N (t = ...): why") on what problem() finds.
+  Series(std::vector<double> t, std::vector<double> F, Interpolation interpolation,
+         Extension extension = Extension::none);
+  /// t must not decrease (increase strictly for cubic), no time three times, at least two
+  /// samples spanning some time, every value finite.
+  static std::optional<Problem> problem(const std::vector<double>& t, const std::vector<double>& F,
+                                        Interpolation interpolation);
   double value(double t) const;
   double rate(double t) const;
   double begin() const { return t_.front(); }
   double end() const { return t_.back(); }
   Interpolation interpolation() const { return interpolation_; }
+  Extension extension() const { return extension_; }
   const std::vector<double>& times() const { return t_; }
   const std::vector<double>& values() const { return F_; }
-  /// max |F(t)| over the series, exact for both interpolations.
+  /// max |F(t)| over the series, exact for both interpolations (and every extension).
   double amplitude_bound() const;
   /// The smallest positive spacing of the sample times.
   double min_spacing() const;
+  /// The first sample time strictly after t (of any repeat when periodic); infinity when none.
+  double next_breakpoint(double t) const;
 
 private:
+  double inside(double t) const; // value on [t_0, t_n]
+  double inside_rate(double t) const;
+  double wrap(double t) const; // periodic: t moved into [t_0, t_n)
   std::size_t interval(double t) const;
   std::vector<double> t_, F_;
   std::vector<double> M_; // second derivatives of the cubic spline at the knots
   Interpolation interpolation_;
+  Extension extension_;
 };
 
-/// Reads a series from CSV: a header line, then rows "t,F". Throws std::runtime_error with the
-/// line number on a malformed file.
-Series read_series_csv(const std::filesystem::path& file, Series::Interpolation interpolation);
+std::string_view to_string(Series::Extension);
 
 /// The forcing of one axis: a sum of harmonic terms plus, optionally, a time series. No term
 /// (or only beta = 0 terms) and no series means the axis is unforced. Solvers use only value(),
@@ -80,9 +98,11 @@ public:
   const Series* series() const { return series_.get(); }
   /// True when F is a pure sum of harmonics (closed-form solvers need that).
   bool harmonic_only() const { return !series_; }
-  /// Times where F or a low derivative is discontinuous (the series' sample times): adaptive
-  /// solvers stop there instead of stepping across.
+  /// The series' sample times (one period of a periodic series); next_breakpoint() repeats them.
   const std::vector<double>& breakpoints() const;
+  /// The first time strictly after t where F or a low derivative may be discontinuous (a sample
+  /// time of the series): adaptive solvers stop there instead of stepping across.
+  double next_breakpoint(double t) const;
 
   /// The one harmonic term of a harmonic-only axis with a single term, else nullptr; with
   /// cos(phi) and sin(phi) of that term (Forcing::value shares one sincos between the axes).
