@@ -573,3 +573,32 @@ TEST(ParseScene, RefusesHugeTextUnparsed) {
   EXPECT_EQ(error_key(text), "(file)");
   EXPECT_NE(error_text(text).find("larger than 1024 KiB"), std::string::npos);
 }
+
+// One file with t,Fx,Fy drives both axes (the column by name or number); extend lets a run outlast
+// the samples, and without it the message gives both spans.
+TEST(ReadScene, OneSeriesFileForBothAxesAndExtend) {
+  const std::string csv = std::string(COULOMB2D_TEST_DATA) + "/scene/data/three_columns.csv";
+  const std::string axes = "[system]\nmu_k = 0.1\n[forcing.x]\nseries = \"" + csv +
+                           "\"\ncolumn = \"Fx\"\n[forcing.y]\nseries = \"" + csv +
+                           "\"\ncolumn = 3\ninterpolation = \"cubic\"\n";
+  const c2::Scene s = parse(axes + "[run]\nduration = 20.0\n");
+  EXPECT_EQ(s.forcing.x.series()->values(), (std::vector<double>{0.1, 0.3, 0.5}));
+  EXPECT_EQ(s.forcing.y.series()->values(), (std::vector<double>{0.2, 0.4, 0.6}));
+  EXPECT_EQ(s.forcing.y.series()->interpolation(), c2::Series::Interpolation::cubic);
+  EXPECT_EQ(s.forcing.x.series()->extension(), c2::Series::Extension::none);
+  const std::string longer = axes + "[run]\nduration = 50.0\n";
+  EXPECT_EQ(error_key(longer), "run.duration");
+  EXPECT_NE(error_text(longer).find("the run lasts 50 time units (t = 0 ... 50), longer than the "
+                                    "series of forcing.x (t = 0 ... 20)"),
+            std::string::npos)
+      << error_text(longer);
+  std::string both = longer;
+  both.insert(both.find("[forcing.y]"), "extend = \"hold\"\n");
+  EXPECT_EQ(error_key(both), "run.duration") << "forcing.y still ends at t = 20";
+  both.insert(both.find("[run]"), "extend = \"periodic\"\n");
+  const c2::Scene e = parse(both);
+  EXPECT_EQ(e.forcing.x.series()->extension(), c2::Series::Extension::hold);
+  EXPECT_EQ(e.forcing.y.series()->extension(), c2::Series::Extension::periodic);
+  EXPECT_EQ(e.forcing.x.value(45.0), 0.5);
+  EXPECT_EQ(e.forcing.y.value(45.0), e.forcing.y.value(5.0));
+}
