@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <tuple>
 
 #include "commands.hpp"
 #include "coulomb2d/output.hpp"
@@ -41,59 +42,25 @@ int bad(const std::string& what) {
   return 2;
 }
 
-// The value is echoed as it was typed (--alpha -1e-300, not -0.000000).
-std::optional<std::string> check_positive(const char* flag, const std::optional<double>& v,
-                                          const std::string& given) {
-  if (v && !(std::isfinite(*v) && *v > 0))
-    return std::string(flag) + " = " + given + ": must be a finite number > 0";
-  return std::nullopt;
-}
-
 // ---- the scene and the command-line overrides -------------------------------------------------
 
-// Reads the scene and applies the overrides; 0, or the exit code of bad input.
+// Reads the scene with the flags as overrides (scene_file.hpp): they go into the scene before it is
+// validated, once; a refusal names the flag and echoes its value as typed. 0, or exit code 2.
 int load_scene(const RunArgs& a, Scene& scene) {
+  SceneOverrides o;
+  if (!a.model.empty()) o.push_back({"run.model", a.model, "--model"});
+  if (!a.method.empty()) o.push_back({"run.method", a.method, "--method"});
+  for (auto [key, flag, v] : {std::tuple{"run.alpha", "--alpha", a.alpha},
+                              {"run.dt", "--dt", a.dt},
+                              {"run.rtol", "--rtol", a.rtol},
+                              {"run.atol", "--atol", a.atol},
+                              {"run.periods", "--periods", a.periods},
+                              {"run.duration", "--duration", a.duration}})
+    if (v) o.push_back({key, *v, flag});
   try {
-    scene = read_scene(a.scene);
+    scene = read_scene(a.scene, o);
   } catch (const SceneError& e) {
     return bad(e.what());
-  }
-  for (auto [flag, v] : {std::pair{"--alpha", a.alpha},
-                         {"--dt", a.dt},
-                         {"--rtol", a.rtol},
-                         {"--atol", a.atol},
-                         {"--periods", a.periods},
-                         {"--duration", a.duration}})
-    if (auto why = check_positive(flag, v, a.given.count(flag) ? a.given.at(flag) : ""))
-      return bad(a.scene + ": " + *why);
-  if (!a.model.empty()) {
-    if (a.model == "moreau") {
-      scene.run.model = Model::exact;
-      scene.run.method = Method::moreau;
-    } else if (auto m = parse_model(a.model)) {
-      if (*m != scene.run.model) scene.run.method = Method::automatic;
-      scene.run.model = *m;
-    } else {
-      return bad("--model " + a.model + ": allowed: xia, xia-isotropic, exact, moreau");
-    }
-  }
-  if (!a.method.empty()) {
-    auto m = parse_method(a.method);
-    if (!m)
-      return bad("--method " + a.method +
-                 ": allowed: auto, dopri5, rk4, rosenbrock4, event, moreau");
-    scene.run.method = *m;
-  }
-  if (a.alpha) scene.run.alpha = *a.alpha;
-  if (a.dt) scene.run.dt = *a.dt;
-  if (a.rtol) scene.run.rtol = *a.rtol;
-  if (a.atol) scene.run.atol = *a.atol;
-  if (a.periods) scene.run.periods = *a.periods;
-  if (a.duration) scene.run.duration = *a.duration;
-  try {
-    validate_scene(scene); // the overrides obey the scene rules too
-  } catch (const SceneError& e) {
-    return bad(std::string(e.what()) + " (after the command-line overrides)");
   }
   return 0;
 }

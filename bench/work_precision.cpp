@@ -83,7 +83,7 @@ Scene base_scene(std::string title, double xi, double mu, Harmonic fx, Harmonic 
                  double periods) {
   Scene s;
   s.title = std::move(title);
-  s.system = System{xi, xi, mu, mu};
+  s.system = System{.xi_x = xi, .xi_y = xi, .mu_k = mu, .mu_s = mu};
   s.forcing.x = AxisForcing({fx});
   s.forcing.y = AxisForcing({fy});
   s.run.periods = periods;

@@ -18,7 +18,7 @@ namespace {
 Scene one_d(double beta, double Omega, double xi, double mu) {
   Scene s;
   s.title = "1-D Den Hartog";
-  s.system = {xi, xi, mu, mu};
+  s.system = System{.xi_x = xi, .xi_y = xi, .mu_k = mu, .mu_s = mu};
   s.forcing.x = AxisForcing::harmonic(beta, Omega, 0.0);
   s.run.model = Model::exact;
   s.run.periods = 40;

@@ -27,7 +27,8 @@ struct Curve {
 };
 
 double friction(const Curve& k, double mu_s, double mu_k, double alpha, double v) {
-  const XiaParameters p{System{0.0, 0.0, mu_s, mu_k}, alpha, false, k.reading};
+  const XiaParameters p{System{.xi_x = 0.0, .xi_y = 0.0, .mu_k = mu_k, .mu_s = mu_s}, alpha, false,
+                        k.reading};
   // xi = 0 and q = 0: F_in = forcing = c.
   return xia_forces(p, {k.c, 0.0}, {0.0, 0.0}, {v, 0.0}).friction.x;
 }

@@ -173,6 +173,10 @@ struct Context {
   std::string xi_x_key = "system.xi_x";
   std::string xi_y_key = "system.xi_y";
   bool harmonics_syntax[2] = {false, false};
+  // Keys set by an override, and its name ("--duration"): messages say where a value came from.
+  std::map<std::string, std::string> origin;
+  // A file that does not name run.model: the default, exact, is named in method messages.
+  bool model_defaulted = false;
 
   std::string label() const {
     return file.empty() ? std::string("<scene>") : printable(file, 4096);
@@ -188,7 +192,9 @@ struct Context {
                          const std::string& allowed = {}) const {
     // Keys from the file may be long or hold any character: key() is what the message shows.
     const std::string shown = printable(key, 200);
-    throw SceneError(file, shown, prefix(key) + shown + rest, allowed);
+    const auto o = origin.find(key);
+    const std::string from = o == origin.end() ? "" : " (set by " + printable(o->second, 80) + ")";
+    throw SceneError(file, shown, prefix(key) + shown + from + rest, allowed);
   }
   void note(const std::string& key, const toml::source_region& r) { where.emplace(key, r.begin); }
 };
@@ -393,9 +399,13 @@ void validate(const Scene& s, const Context& c) {
   const auto fits = methods_for(r.model);
   if (std::find(fits.begin(), fits.end(), r.method) == fits.end()) {
     const std::string allowed = method_list(r.model);
+    const std::string model = "\"" + std::string(to_string(r.model)) + "\"";
     c.fail("run.method",
-           " = \"" + std::string(to_string(r.method)) + "\": does not fit model \"" +
-               std::string(to_string(r.model)) + "\"; must be one of " + allowed +
+           " = \"" + std::string(to_string(r.method)) + "\": does not fit model " + model +
+               (c.model_defaulted ? " (the default: the scene names no run.model; give "
+                                    "run.model = \"xia\" for Xia's model)"
+                                  : "") +
+               "; must be one of " + allowed +
                " (dopri5, rk4, rosenbrock4 integrate the xia models; event and moreau solve the "
                "exact model)",
            allowed);
@@ -690,7 +700,44 @@ closest_match(std::string_view word, const std::vector<std::string>& candidates,
   return best;
 }
 
-Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name) {
+// The overrides into the document, before its structure is read (scene_file.hpp, SceneOverride).
+void apply_overrides(Context& c, toml::table& doc, const SceneOverrides& overrides) {
+  const auto model_of = [](const toml::table& d) -> std::optional<std::string> {
+    if (const auto* n = d.at_path("run.model").node(); n && n->is_string())
+      return n->as_string()->get();
+    return std::nullopt;
+  };
+  const std::optional<std::string> file_model = model_of(doc);
+  bool method_overridden = false;
+  for (const SceneOverride& o : overrides) method_overridden |= o.key == "run.method";
+  for (const SceneOverride& o : overrides) {
+    c.origin[o.key] = o.origin;
+    toml::table* t = &doc;
+    std::string path;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = o.key.find('.', start)) != std::string::npos; start = dot + 1) {
+      const std::string seg = o.key.substr(start, dot - start);
+      path = path.empty() ? seg : path + "." + seg;
+      toml::node* n = t->get(seg);
+      if (!n) n = &t->insert_or_assign(seg, toml::table{}).first->second;
+      if (!n->is_table()) {
+        c.note(path, n->source());
+        c.fail(path,
+               " = " + value_text(*n) + ": is not a table, so " + printable(o.origin, 80) +
+                   " cannot set " + printable(o.key, 200),
+               "a table");
+      }
+      t = n->as_table();
+    }
+    const std::string last = o.key.substr(start);
+    std::visit([&](const auto& v) { t->insert_or_assign(last, v); }, o.value);
+    if (o.key == "run.model" && !method_overridden && model_of(doc) != file_model)
+      if (toml::table* run = doc.get_as<toml::table>("run")) run->erase("method");
+  }
+}
+
+Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name,
+                  const SceneOverrides& overrides) {
   Context c;
   c.file = name.string();
   if (toml_text.size() > scene_max_file_bytes)
@@ -718,6 +765,9 @@ Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name)
   }
   // toml++ accepted what the lexer does not take for TOML (up to that line): refuse it.
   if (scan.anomaly) throw syntax(scan.anomaly_at, *scan.anomaly);
+
+  apply_overrides(c, doc, overrides);
+  c.model_defaulted = !doc.at_path("run.model");
 
   Scene s;
   s.source = name;
@@ -751,7 +801,7 @@ Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name)
   return s;
 }
 
-Scene read_scene(const std::filesystem::path& file) {
+Scene read_scene(const std::filesystem::path& file, const SceneOverrides& overrides) {
   const std::string name = file.string();
   const auto fail = [&](const std::string& why) -> Scene {
     throw SceneError(name, "(file)",
@@ -772,7 +822,7 @@ Scene read_scene(const std::filesystem::path& file) {
                   " KiB; a scene file is a few hundred bytes of TOML");
   }
   if (in.bad()) return fail(std::strerror(errno));
-  return parse_scene(text, file);
+  return parse_scene(text, file, overrides);
 }
 
 void validate_scene(const Scene& scene) {

@@ -25,7 +25,7 @@ namespace {
 // amplitude: t = 2 ln(1e13) / xi, rounded up to whole periods.
 Scene line(double beta, double Omega, double xi, double mu) {
   Scene s;
-  s.system = System{xi, xi, mu, mu};
+  s.system = System{.xi_x = xi, .xi_y = xi, .mu_k = mu, .mu_s = mu};
   s.forcing.x = AxisForcing::harmonic(beta, Omega, 0.0);
   s.run.model = Model::exact;
   const double T = 2 * pi / Omega;

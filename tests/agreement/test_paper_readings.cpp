@@ -12,7 +12,7 @@ using namespace coulomb2d;
 namespace {
 Scene fig7(double Omega_y) {
   Scene s;
-  s.system = System{0.5, 0.5, 0.4, 0.4};
+  s.system = System{.xi_x = 0.5, .xi_y = 0.5, .mu_k = 0.4, .mu_s = 0.4};
   s.forcing.x = AxisForcing::harmonic(0.4, 0.3, 0.0);
   s.forcing.y = AxisForcing::harmonic(0.3, Omega_y, 0.0);
   s.run.model = Model::exact;
@@ -65,7 +65,7 @@ TEST(PaperReading, SmoothModelNeverStopsExactly) {
   // a "stop" needs a threshold, and what it counts depends on it (the stick fraction of Fig. 6
   // changes with run.stick_speed), while the exact model has v == 0 on its stick intervals.
   Scene s = fig7(0.2);
-  s.system = System{1.0, 1.0, 0.4, 0.4};
+  s.system = System{.xi_x = 1.0, .xi_y = 1.0, .mu_k = 0.4, .mu_s = 0.4};
   s.forcing.x = AxisForcing::harmonic(0.5, 0.2, 0.0);
   s.forcing.y = AxisForcing::harmonic(0.5, 0.2, std::numbers::pi / 4);
   s.run.model = Model::xia;

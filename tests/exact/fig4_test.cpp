@@ -52,7 +52,7 @@ TEST(Fig4, EventSolverAgreesWithTheAnalytic1D) {
 // slide lasts about 0.06 (output step 0.098); both solvers must run through and agree.
 TEST(Fig4, ShortSlideFromRestIsNotAZeroLengthStop) {
   Scene s;
-  s.system = System{0.0, 0.0, 0.1, 0.1};
+  s.system = System{.xi_x = 0.0, .xi_y = 0.0, .mu_k = 0.1, .mu_s = 0.1};
   s.forcing.x = AxisForcing({Harmonic{1.0, 0.6, 0.3}});
   s.run.model = Model::exact;
   s.run.duration = 40.0;

@@ -16,7 +16,7 @@ inline Scene exact_scene(double xi, double mu_s, double mu_k, double bx, double 
                          double by, double Oy, double py) {
   Scene s;
   s.title = "exact test scene";
-  s.system = {xi, xi, mu_s, mu_k};
+  s.system = System{.xi_x = xi, .xi_y = xi, .mu_k = mu_k, .mu_s = mu_s};
   if (bx != 0.0) s.forcing.x = AxisForcing::harmonic(bx, Ox, px);
   if (by != 0.0) s.forcing.y = AxisForcing::harmonic(by, Oy, py);
   s.run.model = Model::exact;

@@ -19,7 +19,7 @@ TEST(Determinism, RerunsAreBitIdentical) {
               C{Model::xia, Method::rosenbrock4}, C{Model::xia_isotropic, Method::dopri5},
               C{Model::exact, Method::event}, C{Model::exact, Method::moreau}}) {
     Scene s;
-    s.system = System{0.5, 0.5, 0.4, 0.3};
+    s.system = System{.xi_x = 0.5, .xi_y = 0.5, .mu_k = 0.3, .mu_s = 0.4};
     s.forcing.x = AxisForcing::harmonic(0.4, 0.3, 0.0);
     s.forcing.y = AxisForcing::harmonic(0.3, 0.2, 1.0);
     s.run.model = c.model;

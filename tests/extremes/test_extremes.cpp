@@ -29,7 +29,7 @@ const Config all_configs[] = {
 
 Scene rotating(double beta, double Omega, double xi, double mu_s, double mu_k, const Config& c) {
   Scene s;
-  s.system = System{xi, xi, mu_s, mu_k};
+  s.system = System{.xi_x = xi, .xi_y = xi, .mu_k = mu_k, .mu_s = mu_s};
   s.forcing.x = AxisForcing::harmonic(beta, Omega, 0.0);
   s.forcing.y = AxisForcing::harmonic(beta, Omega, pi / 2);
   s.run.model = c.model;
@@ -99,7 +99,7 @@ TEST(Extremes, UndampedResonanceGrowsWithoutBound) {
   // like 1/A); the run is reported as not steady.
   const double beta = 0.5, mu = 0.2;
   Scene s;
-  s.system = System{0.0, 0.0, mu, mu};
+  s.system = System{.xi_x = 0.0, .xi_y = 0.0, .mu_k = mu, .mu_s = mu};
   s.forcing.x = AxisForcing::harmonic(beta, 1.0, 0.0);
   s.run.model = Model::exact;
   auto amplitude_after = [&](double periods) {
@@ -113,7 +113,7 @@ TEST(Extremes, UndampedResonanceGrowsWithoutBound) {
   const double rate = (amplitude_after(30) - amplitude_after(20)) / 10;
   EXPECT_NEAR(rate, pi * beta - 4 * mu, 0.01 * (pi * beta - 4 * mu));
   // Above the threshold mu > (pi/4) beta the amplitude stays bounded: steady.
-  s.system = System{0.0, 0.0, 0.45, 0.45};
+  s.system = System{.xi_x = 0.0, .xi_y = 0.0, .mu_k = 0.45, .mu_s = 0.45};
   s.run.periods = 30;
   const Solution sol = solve(s, {});
   const Analysis an = analyse(s, sol);

@@ -28,7 +28,7 @@ std::shared_ptr<const Series> sampled(double beta, double Omega, double phi, dou
 // Fig. 6's scene over one period, harmonic or sampled with n points.
 Scene fig6(Model model, int n, Series::Interpolation how) {
   Scene s;
-  s.system = System{1.0, 1.0, 0.4, 0.4};
+  s.system = System{.xi_x = 1.0, .xi_y = 1.0, .mu_k = 0.4, .mu_s = 0.4};
   const double T = 2 * pi / 0.2;
   if (n == 0) {
     s.forcing.x = AxisForcing::harmonic(0.5, 0.2, 0.0);
@@ -89,7 +89,7 @@ TEST(SeriesForcing, AStepInTheForcingIsABreakaway) {
   // F_x jumps from 0.2 to 0.6 at t = 5 (a repeated time in a linear series): the mass, stuck
   // since |F_in| = 0.2 < mu_s = 0.4, breaks away exactly at the step (to 1e-12).
   Scene s;
-  s.system = System{0.5, 0.5, 0.4, 0.3};
+  s.system = System{.xi_x = 0.5, .xi_y = 0.5, .mu_k = 0.3, .mu_s = 0.4};
   s.forcing.x = AxisForcing({}, std::make_shared<Series>(std::vector<double>{0.0, 5.0, 5.0, 20.0},
                                                          std::vector<double>{0.2, 0.2, 0.6, 0.6},
                                                          Series::Interpolation::linear));

@@ -119,7 +119,7 @@ TEST(ParseScene, Defaults) {
   EXPECT_TRUE(s.forcing.x.harmonics().empty());
   EXPECT_EQ(s.start, (c2::State{0, 0, 0, 0}));
   EXPECT_EQ(s.run.model, d.model);
-  EXPECT_EQ(s.run.model, c2::Model::xia);
+  EXPECT_EQ(s.run.model, c2::Model::exact) << "the exact law unless the scene names a model";
   EXPECT_EQ(s.run.method, c2::Method::automatic);
   EXPECT_EQ(s.run.alpha, 1000.0);
   EXPECT_EQ(s.run.stick_resultant, c2::StickResultant::consistent);
@@ -328,11 +328,13 @@ TEST(ParseScene, RunLengthLimit) {
 }
 
 TEST(ParseScene, DtAtMostTheRunForFixedStepMethods) {
-  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmethod = \"rk4\"\nduration = 1\ndt = 2\n"),
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmodel = \"xia\"\nmethod = \"rk4\"\nduration = "
+                      "1\ndt = 2\n"),
             "run.dt");
   EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmodel = \"moreau\"\nduration = 1\ndt = 2\n"),
             "run.dt");
-  // dopri5 does not use dt.
+  // dopri5 and the event solver do not use dt.
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmodel = \"xia\"\nduration = 1\ndt = 2\n"), "");
   EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nduration = 1\ndt = 2\n"), "");
 }
 
@@ -601,4 +603,15 @@ TEST(ReadScene, OneSeriesFileForBothAxesAndExtend) {
   EXPECT_EQ(e.forcing.y.series()->extension(), c2::Series::Extension::periodic);
   EXPECT_EQ(e.forcing.x.value(45.0), 0.5);
   EXPECT_EQ(e.forcing.y.value(45.0), e.forcing.y.value(5.0));
+}
+
+// The default model is exact: a method of Xia's model in a scene without run.model says so.
+TEST(ParseScene, AMethodWithoutAModelNamesTheDefault) {
+  const std::string text = "[system]\nmu_k = 0.1\n[run]\nmethod = \"dopri5\"\n";
+  EXPECT_EQ(error_key(text), "run.method");
+  EXPECT_NE(error_text(text).find("does not fit model \"exact\" (the default: the scene names no "
+                                  "run.model; give run.model = \"xia\" for Xia's model)"),
+            std::string::npos)
+      << error_text(text);
+  EXPECT_EQ(error_key("[system]\nmu_k = 0.1\n[run]\nmodel = \"xia\"\nmethod = \"dopri5\"\n"), "");
 }

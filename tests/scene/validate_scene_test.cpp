@@ -25,7 +25,7 @@ std::string error_key(const c2::Scene& s) {
 
 c2::Scene fig6() {
   c2::Scene s;
-  s.system = {1.0, 1.0, 0.4, 0.4};
+  s.system = c2::System{.xi_x = 1.0, .xi_y = 1.0, .mu_k = 0.4, .mu_s = 0.4};
   s.forcing.x = c2::AxisForcing::harmonic(0.5, 0.2, 0.0);
   s.forcing.y = c2::AxisForcing::harmonic(0.5, 0.2, std::numbers::pi / 4);
   return s;
@@ -78,7 +78,12 @@ TEST(ValidateScene, ValueRulesNameTheTomlKey) {
          s.run.method = c2::Method::rk4;
        },
        "run.method"},
-      {[](c2::Scene& s) { s.run.method = c2::Method::event; }, "run.method"},
+      {[](c2::Scene& s) { s.run.method = c2::Method::dopri5; }, "run.method"}, // model exact
+      {[](c2::Scene& s) {
+         s.run.model = c2::Model::xia;
+         s.run.method = c2::Method::event;
+       },
+       "run.method"},
       {[](c2::Scene& s) { s.forcing.y = c2::AxisForcing::harmonic(0.5, 0.2 * std::sqrt(2.0), 0); },
        "run.period"},
   };
@@ -229,4 +234,19 @@ TEST(ValidateScene, TimeSeriesForcing) {
   EXPECT_EQ(error_key(s), "");
   s.run.periods = 11;
   EXPECT_EQ(error_key(s), "run.periods");
+}
+
+// ---- one default everywhere, one set of rules ----
+
+// A System written in code has the scene file's default: mu_s = mu_k.
+TEST(SceneDefaults, StaticFrictionDefaultsToKinetic) {
+  const c2::System sys{.xi_x = 1.0, .xi_y = 1.0, .mu_k = 0.3};
+  EXPECT_EQ(sys.mu_s, 0.3);
+  const c2::System both{.mu_k = 0.3, .mu_s = 0.5};
+  EXPECT_EQ(both.mu_s, 0.5);
+  EXPECT_EQ(c2::System{}.mu_s, 0.0);
+  EXPECT_EQ(c2::RunSettings{}.model, c2::Model::exact);
+  const c2::Scene file = c2::parse_scene("[system]\nmu_k = 0.3\n", "d.toml");
+  EXPECT_EQ(file.system.mu_s, sys.mu_s);
+  EXPECT_EQ(file.run.model, c2::RunSettings{}.model);
 }

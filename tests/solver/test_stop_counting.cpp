@@ -10,7 +10,7 @@ TEST(StopCounting, AnIntervalStraddlingTheWindowStartIsNotCountedTwice) {
   // Period 10, run [0, 20], window [10, 20]; the mass is at rest on [9.5, 11.5], [14.5, 16.5]
   // and [19.5, 20]: two stops begin in the window (14.5 and 19.5).
   Scene scene;
-  scene.system = System{0.5, 0.5, 0.4, 0.4};
+  scene.system = System{.xi_x = 0.5, .xi_y = 0.5, .mu_k = 0.4, .mu_s = 0.4};
   scene.forcing.x = AxisForcing::harmonic(1.0, 2 * 3.141592653589793 / 10, 0.0);
   scene.run.model = Model::exact;
   scene.run.period = 10.0;

@@ -11,7 +11,7 @@ using namespace coulomb2d;
 constexpr double pi = std::numbers::pi;
 
 TEST(InputForce, Eq23) {
-  const System sys{0.5, 0.25, 0.4, 0.3};
+  const System sys{.xi_x = 0.5, .xi_y = 0.25, .mu_k = 0.3, .mu_s = 0.4};
   const Vec2 F = input_force(sys, {1.0, -2.0}, {0.1, 0.2}, {0.4, -0.8});
   EXPECT_DOUBLE_EQ(F.x, 1.0 - 0.5 * 0.4 - 0.1);
   EXPECT_DOUBLE_EQ(F.y, -2.0 - 0.25 * -0.8 - 0.2);
@@ -65,7 +65,7 @@ TEST(Sech, Eq24) {
 namespace {
 XiaParameters params(double mu_s, double mu_k, double alpha = 1000.0, bool iso = false,
                      StickResultant r = StickResultant::consistent) {
-  return XiaParameters{System{0.5, 0.5, mu_s, mu_k}, alpha, iso, r};
+  return XiaParameters{System{.xi_x = 0.5, .xi_y = 0.5, .mu_k = mu_k, .mu_s = mu_s}, alpha, iso, r};
 }
 } // namespace
 
@@ -90,7 +90,7 @@ TEST(XiaBranches, LiteralReadingPushesAStuckMass) {
 }
 
 TEST(XiaBranches, BreakawayEq28And29) {
-  const System sys{0.0, 0.0, 0.4, 0.3};
+  const System sys{.xi_x = 0.0, .xi_y = 0.0, .mu_k = 0.3, .mu_s = 0.4};
   EXPECT_FALSE(breakaway_condition(sys, {0.3, 0.2})); // |F_in| = 0.36 < 0.4
   EXPECT_TRUE(breakaway_condition(sys, {0.3, 0.3}));  // 0.42 > 0.4
   // At rest beyond mu_s the consistent stick resultant accelerates along F_in by |F_in| - mu_s.
@@ -144,7 +144,7 @@ TEST(XiaJacobian, MatchesCentralDifferences) {
   for (bool iso : {false, true})
     for (auto reading : {StickResultant::consistent, StickResultant::literal}) {
       Scene scene;
-      scene.system = System{0.5, 0.7, 0.4, 0.3};
+      scene.system = System{.xi_x = 0.5, .xi_y = 0.7, .mu_k = 0.3, .mu_s = 0.4};
       scene.forcing.x = AxisForcing::harmonic(0.9, 0.3, 0.1);
       scene.forcing.y = AxisForcing::harmonic(0.6, 0.5, 0.4);
       scene.run.model = iso ? Model::xia_isotropic : Model::xia;

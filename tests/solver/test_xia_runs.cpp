@@ -15,7 +15,7 @@ namespace {
 
 Scene fig6(Method method, double rtol) {
   Scene s;
-  s.system = System{1.0, 1.0, 0.4, 0.4};
+  s.system = System{.xi_x = 1.0, .xi_y = 1.0, .mu_k = 0.4, .mu_s = 0.4};
   s.forcing.x = AxisForcing::harmonic(0.5, 0.2, 0.0);
   s.forcing.y = AxisForcing::harmonic(0.5, 0.2, std::numbers::pi / 4);
   s.run.model = Model::xia;
@@ -36,9 +36,10 @@ TEST(XiaRuns, FrictionlessIsTheLinearOscillator) {
   // So 1e-8 (the floor) holds with margin.
   for (auto [Omega, xi] : {std::pair{0.7, 0.5}, {1.0, 0.5}, {1.6, 0.2}}) {
     Scene s;
-    s.system = System{xi, xi, 0.0, 0.0};
+    s.system = System{.xi_x = xi, .xi_y = xi, .mu_k = 0.0, .mu_s = 0.0};
     s.forcing.x = AxisForcing::harmonic(0.4, Omega, 0.0);
     s.forcing.y = AxisForcing::harmonic(0.2, Omega, 1.0);
+    s.run.model = Model::xia;
     s.run.periods = std::ceil(40.0 / (xi / 2) / (2 * std::numbers::pi / Omega));
     s.run.rtol = 1e-11;
     s.run.atol = 1e-13;
@@ -58,8 +59,9 @@ TEST(XiaRuns, UnforcedAxisStaysExactlyOnTheLine) {
   // is exactly 0 and y stays 0.0 bit for bit (all three integrators).
   for (Method m : {Method::dopri5, Method::rk4, Method::rosenbrock4}) {
     Scene s;
-    s.system = System{0.5, 0.5, 0.4, 0.4};
+    s.system = System{.xi_x = 0.5, .xi_y = 0.5, .mu_k = 0.4, .mu_s = 0.4};
     s.forcing.x = AxisForcing::harmonic(0.9, 0.7, 0.0);
+    s.run.model = Model::xia;
     s.run.method = m;
     s.run.periods = 4;
     s.run.dt = 1e-2;
@@ -106,7 +108,7 @@ TEST(XiaRuns, Rk4ConvergesAtOrderFour) {
   // stick resultant has a kink at |F_in| = mu_s that would lower the order); alpha = 10 keeps the
   // sech transitions of x', y' resolved. Halving dt divides the error by 2^4: order 4 +- 0.3.
   Scene s = fig6(Method::rk4, 1e-8);
-  s.system = System{0.5, 0.5, 0.1, 0.1};
+  s.system = System{.xi_x = 0.5, .xi_y = 0.5, .mu_k = 0.1, .mu_s = 0.1};
   s.forcing.x = AxisForcing::harmonic(2.0, 0.7, 0.0);
   s.forcing.y = AxisForcing::harmonic(2.0, 0.7, 1.0);
   s.run.alpha = 10;

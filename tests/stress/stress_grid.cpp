@@ -39,7 +39,7 @@ const std::vector<Config> configs = {
 // The base: Fig. 6 (an ellipse with stops), 3 periods, alpha 1e3, dt 1e-3, a step budget.
 Scene base() {
   Scene s;
-  s.system = System{1.0, 1.0, 0.4, 0.4};
+  s.system = System{.xi_x = 1.0, .xi_y = 1.0, .mu_k = 0.4, .mu_s = 0.4};
   s.forcing.x = AxisForcing::harmonic(0.5, 0.2, 0.0);
   s.forcing.y = AxisForcing::harmonic(0.5, 0.2, pi / 4);
   s.run.alpha = 1e3;
@@ -95,7 +95,7 @@ std::vector<Factor> factors() {
                  }});
   f.push_back({"mu_s/mu_k", "10", [](Scene& s) { s.system.mu_k = s.system.mu_s / 10; }});
   f.push_back({"undamped resonance", "xi=0, Omega=1, mu=0.2<pi/4*0.5", [](Scene& s) {
-                 s.system = System{0.0, 0.0, 0.2, 0.2};
+                 s.system = System{.xi_x = 0.0, .xi_y = 0.0, .mu_k = 0.2, .mu_s = 0.2};
                  s.forcing.x = AxisForcing::harmonic(0.5, 1.0, 0.0);
                  s.forcing.y = AxisForcing::harmonic(0.5, 1.0, pi / 4);
                  s.run.periods = 20;

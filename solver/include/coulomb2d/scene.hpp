@@ -3,8 +3,10 @@
 // Scenes are plain data; scene_file.hpp reads them from TOML.
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "coulomb2d/forcing.hpp"
 #include "coulomb2d/state.hpp"
@@ -12,12 +14,15 @@
 namespace coulomb2d {
 
 /// The dimensionless system of Eqs. (10)-(12): m = N = k = 1, xi = c / sqrt(k m) per axis
-/// (xi is twice the damping ratio zeta), static and kinetic friction coefficients.
+/// (xi is twice the damping ratio zeta), kinetic and static friction coefficients.
+/// As in a scene file, mu_s defaults to mu_k: `System{.xi_x = 1, .xi_y = 1, .mu_k = 0.4}` has
+/// mu_s = 0.4 (the default member initializer reads mu_k, declared before it). Write it with
+/// designated initializers; assigning mu_k alone later leaves mu_s as it was.
 struct System {
   double xi_x = 0.0;
   double xi_y = 0.0;
-  double mu_s = 0.0;
   double mu_k = 0.0;
+  double mu_s = mu_k;
   bool isotropic_damping() const { return xi_x == xi_y; }
 };
 
@@ -25,21 +30,23 @@ struct System {
 enum class Model {
   xia,           ///< Xia's regularised law, Eqs. (14)-(27), sech weight per velocity component
   xia_isotropic, ///< the same with the weight sech(alpha |v|): rotation invariant
-  exact,         ///< set-valued isotropic Coulomb friction (../shared/PHYSICS.md)
+  exact,         ///< set-valued isotropic Coulomb friction (docs/physics.md)
 };
 
 /// How the equations are solved. `automatic` picks dopri5 for the Xia models and the event-driven
 /// solver (or its 1-D analytic reduction) for the exact model.
 enum class Method { automatic, dopri5, rk4, rosenbrock4, event, moreau };
 
-/// Two readings of the stick-phase resultant, Eqs. (21)-(22) with (17) (PHYSICS.md item 5).
+/// Two readings of the stick-phase resultant, Eqs. (21)-(22) with (17) (docs/physics.md).
 enum class StickResultant {
   consistent, ///< F_l = F_in - clamp(F_in, mu_s): zero while |F_in| < mu_s (default)
   literal,    ///< F_l = F_in - mu_s e_theta as printed: a spurious push mu_s - |F_in| at rest
 };
 
 struct RunSettings {
-  Model model = Model::xia;
+  /// The exact law unless the scene names another: Xia's model at alpha 1e3 is a few percent
+  /// off on ordinary damper scenes (docs/scene-files.md, "[run]").
+  Model model = Model::exact;
   Method method = Method::automatic;
   double alpha = 1000.0; ///< Xia's sech parameter, Eqs. (25)-(26)
   StickResultant stick_resultant = StickResultant::consistent;
@@ -84,5 +91,32 @@ double effective_atol(const RunSettings&);
 std::optional<double> statistics_period(const Scene&);
 /// The run length: run.duration, else run.periods times the statistics period.
 double run_duration(const Scene&);
+
+/// An invalid scene: the message names the file, the key and what is allowed.
+/// what() reads `FILE[:LINE:COLUMN]: KEY ...: ...`, e.g.
+/// `scene.toml:12:9: run.alpha = -5: must be a finite number > 0 and <= 1e12`
+/// (`<scene>` for a scene built in code). key() is the full dotted TOML key (`forcing.x.beta`,
+/// `forcing.y.harmonics[1].Omega`), or `(syntax)` for malformed TOML and `(file)` for a file that
+/// cannot be read. Thrown by the scene reader (scene_file.hpp), validate_scene() and solve().
+class SceneError : public std::runtime_error {
+public:
+  SceneError(std::string file, std::string key, const std::string& message,
+             std::string allowed = {})
+      : std::runtime_error(message), file_(std::move(file)), key_(std::move(key)),
+        allowed_(std::move(allowed)) {}
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+  /// What the key allows, e.g. "a finite number > 0 and <= 1e12" (empty when not applicable).
+  const std::string& allowed() const { return allowed_; }
+
+private:
+  std::string file_;
+  std::string key_;
+  std::string allowed_;
+};
+
+/// Checks a scene by the rules of scene files (docs/scene-files.md, "Bad input"); messages name
+/// the TOML keys. Throws SceneError. solve() calls it first.
+void validate_scene(const Scene&);
 
 } // namespace coulomb2d

@@ -3,36 +3,16 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "coulomb2d/scene.hpp"
 
 namespace coulomb2d {
 
-/// Bad input: the message names the file, the key and what is allowed.
-/// what() reads `FILE[:LINE:COLUMN]: KEY ...: ...`, e.g.
-/// `scene.toml:12:9: run.alpha = -5: must be a finite number > 0 and <= 1e12`.
-/// key() is the full dotted TOML key (`forcing.x.beta`, `forcing.y.harmonics[1].Omega`), or
-/// `(syntax)` for malformed TOML and `(file)` for a file that cannot be read.
-class SceneError : public std::runtime_error {
-public:
-  SceneError(std::string file, std::string key, const std::string& message,
-             std::string allowed = {})
-      : std::runtime_error(message), file_(std::move(file)), key_(std::move(key)),
-        allowed_(std::move(allowed)) {}
-  const std::string& file() const { return file_; }
-  const std::string& key() const { return key_; }
-  /// What the key allows, e.g. "a finite number > 0 and <= 1e12" (empty when not applicable).
-  const std::string& allowed() const { return allowed_; }
-
-private:
-  std::string file_;
-  std::string key_;
-  std::string allowed_;
-};
+// SceneError and validate_scene() are declared in scene.hpp.
 
 /// Limits against runs that would overflow: parameter magnitudes (|beta|, |x0|, Omega, alpha,
 /// ...) and the run length in time units (run.duration, or run.periods times the period).
@@ -44,12 +24,24 @@ inline constexpr std::size_t scene_max_file_bytes = 1u << 20;
 /// before it is parsed (the TOML library recurses once per level).
 inline constexpr int scene_max_depth = 16;
 
-/// Reads and validates a scene file. Throws SceneError on any bad input.
-Scene read_scene(const std::filesystem::path& file);
+/// A value that replaces (or adds) one key of a scene file, e.g. from a command-line flag or a
+/// keyword argument. The scene reader puts it into the TOML document before it reads the
+/// structure, so the file's values and the overrides obey the same rules and are validated
+/// together, once; messages about the key say `run.duration (set by --duration) = ...`.
+/// An override of run.model that changes the model drops the file's run.method (chosen for the
+/// file's model) unless run.method is overridden too.
+struct SceneOverride {
+  std::string key; ///< a dotted TOML key of tables: "run.duration", "forcing.x.beta"
+  std::variant<double, long long, bool, std::string> value;
+  std::string origin; ///< what set it, as messages name it: "--duration"
+};
+using SceneOverrides = std::vector<SceneOverride>;
+
+/// Reads a scene file, applies the overrides, validates. Throws SceneError on any bad input.
+Scene read_scene(const std::filesystem::path& file, const SceneOverrides& overrides = {});
 /// The same from TOML text; `name` stands for the file in messages and resolves relative paths.
-Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name);
-/// Checks a scene built in code (the same rules as for files). Throws SceneError.
-void validate_scene(const Scene&);
+Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name,
+                  const SceneOverrides& overrides = {});
 
 /// The optimal-string-alignment edit distance (insertions, deletions, substitutions and
 /// transpositions of adjacent characters), ignoring ASCII case.

@@ -15,6 +15,7 @@ struct SolveOptions {
 };
 
 /// Runs the scene with its model and method (Scene::run) from t = 0 to run_duration(scene).
+/// Throws SceneError (scene.hpp) on an invalid scene, with the scene reader's message.
 Solution solve(const Scene&, const SolveOptions& = {});
 
 // The individual solvers; solve() dispatches to them.
