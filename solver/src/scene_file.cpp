@@ -21,6 +21,8 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <numbers>
+#include <numeric>
 #include <sstream>
 #include <system_error>
 
@@ -57,9 +59,9 @@ const std::string resultant_allowed = "one of \"consistent\", \"literal\"";
 const std::vector<std::string> top_keys{"title", "system", "forcing", "start", "run"};
 const std::vector<std::string> system_keys{"xi", "xi_x", "xi_y", "mu_s", "mu_k"};
 const std::vector<std::string> forcing_keys{"x", "y"};
-const std::vector<std::string> axis_keys{"beta",   "Omega",  "phi",           "harmonics",
-                                         "series", "column", "interpolation", "extend"};
-const std::vector<std::string> term_keys{"beta", "Omega", "phi"};
+const std::vector<std::string> axis_keys{
+    "beta", "Omega", "phi", "phi_deg", "harmonics", "series", "column", "interpolation", "extend"};
+const std::vector<std::string> term_keys{"beta", "Omega", "phi", "phi_deg"};
 const std::vector<std::string> start_keys{"x", "y", "vx", "vy"};
 const std::vector<std::string> run_keys{"model",
                                         "method",
@@ -224,23 +226,87 @@ std::optional<std::string> home_of(std::string_view key) {
   return std::nullopt;
 }
 
+// A hint in the paper's vocabulary for a key the scene does not know (before "did you mean": the
+// nearest key by spelling is the wrong one for `mu`, which is 2 edits from `xi`). `path` is the
+// table the key stands in; `value` its value, quoted in the hint when it is a number.
+std::optional<std::string> paper_hint(const std::string& path, std::string_view key,
+                                      const toml::node& value) {
+  std::string k(key);
+  std::transform(k.begin(), k.end(), k.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  std::optional<double> v;
+  if (const auto* i = value.as_integer()) v = static_cast<double>(i->get());
+  if (const auto* f = value.as_floating_point()) v = f->get();
+  const auto is = [&](std::initializer_list<const char*> names) {
+    return std::any_of(names.begin(), names.end(), [&](const char* n) { return k == n; });
+  };
+  const std::string V = v ? number_text(*v) : "...";
+  const std::string twice = v ? number_text(2 * *v) : "2 zeta";
+  const bool sys = path == "system" || path.empty();
+  const std::string in = path.empty() ? "in [system], " : "";
+  const bool axis =
+      path == "forcing.x" || path == "forcing.y" ||
+      (path.rfind("forcing.", 0) == 0 && path.find(".harmonics[") != std::string::npos);
+  const char* convert = "the scene is dimensionless (m = k = N = 1): convert physical values as "
+                        "in docs/scene-files.md, \"Physical quantities\"";
+  if (sys && (is({"zeta", "zeta_x", "zeta_y"}))) {
+    const std::string xi = "xi" + k.substr(4);
+    return in + "write " + xi + " = " + V + " if this is the paper's caption zeta (the captions " +
+           "of Figs. 6-7 write zeta for xi; docs/physics.md, errata 10), or " + xi + " = " + twice +
+           " if it is a damping ratio (xi = c / sqrt(k m) = 2 zeta)";
+  }
+  if (sys && is({"mu", "mu_0", "mu_c", "mu_coulomb", "friction"}))
+    return in + "Coulomb friction has two coefficients: write mu_k = " + V +
+           " (kinetic); mu_s (static) defaults to mu_k";
+  if (sys && is({"mu_kinetic", "mu_dynamic", "mu_d", "mu_kin"})) return in + "write mu_k = " + V;
+  if (sys && is({"mu_static", "mu_st", "mu_stat"})) return in + "write mu_s = " + V;
+  if (sys && is({"c", "damping", "m", "mass", "k", "stiffness", "n", "normal_force"}))
+    return std::string(convert) + " (xi = c / sqrt(k m))";
+  if (axis && is({"f0", "f", "amplitude", "force"}))
+    return std::string("write beta = F0 / N (the dimensionless amplitude); ") + convert;
+  if (axis && key == "omega")
+    return std::string(
+        "did you mean 'Omega'? (the dimensionless frequency, Omega = omega sqrt(m/k) "
+        "for a physical omega in rad/s)");
+  if (axis && is({"phase", "phi_rad"}))
+    return std::string("write phi (radians, a number or a string such as \"pi/4\") or phi_deg "
+                       "(degrees)");
+  for (const char* base : {"beta", "omega", "phi", "phi_deg"})
+    for (const char* ax : {"x", "y"})
+      if (k == std::string(base) + "_" + ax && (axis || path == "forcing" || path.empty())) {
+        const std::string name = std::string(key.substr(0, key.size() - 2));
+        return "write " + name + " = " + V + " in [forcing." + ax + "] (the table names the axis)";
+      }
+  if (path == "start" && is({"x0", "y0", "vx0", "vy0"}))
+    return "write " + std::string(key.substr(0, key.size() - 1)) + " = " + V;
+  if (path == "run" && is({"t", "t_end", "tmax", "t_max", "time", "end", "length"}))
+    return std::string("write duration = ") + V +
+           " (time units) or periods = ... (statistics periods)";
+  return std::nullopt;
+}
+
 // Unknown keys first, before any value is read: a misspelt required key reads as a misspelling,
 // not as a missing key. The first unknown key in file order is reported.
 void check_keys(Context& c, const toml::table& t, const std::string& path, const std::string& place,
                 const std::vector<std::string>& allowed) {
   const toml::key* first = nullptr;
+  const toml::node* value = nullptr;
   for (auto&& [k, v] : t) {
     if (std::find(allowed.begin(), allowed.end(), k.str()) != allowed.end()) continue;
     const auto& b = k.source().begin;
     if (!first || b.line < first->source().begin.line ||
-        (b.line == first->source().begin.line && b.column < first->source().begin.column))
+        (b.line == first->source().begin.line && b.column < first->source().begin.column)) {
       first = &k;
+      value = &v;
+    }
   }
   if (!first) return;
   const std::string key = dotted(path, first->str());
   c.note(key, first->source());
   std::string rest = ": unknown key";
-  if (const auto m = closest_match(first->str(), allowed)) {
+  if (const auto h = paper_hint(path, first->str(), *value)) {
+    rest += "; " + *h;
+  } else if (const auto m = closest_match(first->str(), allowed)) {
     rest += "; did you mean '" + *m + "'?";
   } else if (const auto home = home_of(first->str())) {
     rest += "; '" + std::string(first->str()) + "' belongs in " + *home;
@@ -468,6 +534,96 @@ void validate(const Scene& s, const Context& c) {
            dt_allowed);
 }
 
+// ---- angles: phi in radians (a number, or a multiple of pi as a string), or phi_deg ----
+
+const std::string angle_allowed =
+    "a finite number of radians with magnitude <= 1e12, or a string N*pi/M such as \"pi/4\", "
+    "\"-pi/2\", \"3*pi/4\", \"2pi\" (N, M integers from 1 to 1e9)";
+const std::string degrees_allowed = "a finite number of degrees with magnitude <= 1e12";
+
+// "[-]pi", "[-]N*pi", "[-]Npi", "[-]pi/M", "[-]N*pi/M" (blanks around * and / allowed), exactly:
+// the value is N * pi / M in double precision, as `N * M_PI / M` in C or Python; nullopt for any
+// other text.
+std::optional<double> pi_multiple(std::string_view s) {
+  std::size_t i = 0;
+  const auto blanks = [&] {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+  };
+  const auto integer = [&]() -> std::optional<double> {
+    const std::size_t b = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9' && i - b < 10) ++i;
+    if (i == b || (i < s.size() && s[i] >= '0' && s[i] <= '9')) return std::nullopt;
+    double v = 0;
+    for (std::size_t k = b; k < i; ++k) v = 10 * v + (s[k] - '0');
+    if (v < 1 || v > 1e9) return std::nullopt;
+    return v;
+  };
+  blanks();
+  double sign = 1;
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) sign = s[i++] == '-' ? -1 : 1;
+  blanks();
+  double N = 1, M = 1;
+  if (i < s.size() && s[i] >= '0' && s[i] <= '9') {
+    const auto n = integer();
+    if (!n) return std::nullopt;
+    N = *n;
+    blanks();
+    if (i < s.size() && s[i] == '*') ++i, blanks();
+  }
+  if (s.substr(i, 2) != "pi") return std::nullopt;
+  i += 2;
+  blanks();
+  if (i < s.size() && s[i] == '/') {
+    ++i;
+    blanks();
+    const auto m = integer();
+    if (!m) return std::nullopt;
+    M = *m;
+    blanks();
+  }
+  if (i != s.size()) return std::nullopt;
+  return sign * (N * std::numbers::pi / M);
+}
+
+// Degrees to radians. A whole number of degrees d is the fraction p/q = d/180 in lowest terms,
+// and p * pi / q as pi_multiple computes it (phi_deg = 45 is bit for bit phi = "pi/4");
+// otherwise d * pi / 180.
+double radians_of_degrees(double d) {
+  if (d == std::floor(d) && std::abs(d) <= 1e15) {
+    const auto p = static_cast<long long>(d);
+    const long long g = std::gcd(p < 0 ? -p : p, 180LL);
+    if (g > 0) return static_cast<double>(p / g) * std::numbers::pi / static_cast<double>(180 / g);
+  }
+  return d * std::numbers::pi / 180.0;
+}
+
+std::optional<double> angle(Context& c, const toml::table& t, const std::string& path) {
+  const toml::node* rad = t.get("phi");
+  const toml::node* deg = t.get("phi_deg");
+  const std::string rad_key = dotted(path, "phi"), deg_key = dotted(path, "phi_deg");
+  if (rad && deg) {
+    c.note(deg_key, deg->source());
+    c.fail(deg_key, ": give either phi (radians) or phi_deg (degrees), not both", "phi or phi_deg");
+  }
+  if (rad) {
+    c.note(rad_key, rad->source());
+    if (const auto* str = rad->as_string()) {
+      if (const auto v = pi_multiple(str->get())) return v;
+      c.fail(rad_key,
+             " = " + in_quotes(str->get()) + ": not a multiple of pi; must be " + angle_allowed,
+             angle_allowed);
+    }
+    return number(c, t, path, "phi", angle_allowed);
+  }
+  if (deg) {
+    const auto d = number(c, t, path, "phi_deg", degrees_allowed);
+    if (!(std::isfinite(*d) && std::abs(*d) <= max_mag))
+      c.fail(deg_key, " = " + number_text(*d) + ": must be " + degrees_allowed, degrees_allowed);
+    return radians_of_degrees(*d);
+  }
+  return std::nullopt;
+}
+
 // ---- the structure ----
 
 AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path, bool& syntax) {
@@ -549,7 +705,7 @@ AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path,
   }
   const auto beta = number(c, t, path, "beta", beta_allowed);
   const auto Omega = number(c, t, path, "Omega", omega_allowed);
-  const auto phi = number(c, t, path, "phi", any_finite);
+  const auto phi = angle(c, t, path);
   const toml::node* h = t.get("harmonics");
   if (!h) {
     if (!beta) missing(c, t, dotted(path, "beta"), beta_allowed, "or give harmonics = [...]");
@@ -562,7 +718,7 @@ AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path,
       "an array of 1 to 1000 tables { beta = ..., Omega = ..., phi = ... }";
   if (beta || Omega || phi)
     c.fail(key,
-           ": harmonics = [...] cannot be combined with beta, Omega or phi in [" + path +
+           ": harmonics = [...] cannot be combined with beta, Omega, phi or phi_deg in [" + path +
                "]; put every term in the list",
            terms_allowed);
   const toml::array* arr = h->as_array();
@@ -581,7 +737,7 @@ AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path,
     check_keys(c, *term, p, "a harmonics term", term_keys);
     const auto b = number(c, *term, p, "beta", beta_allowed);
     const auto w = number(c, *term, p, "Omega", omega_allowed);
-    const auto f = number(c, *term, p, "phi", any_finite);
+    const auto f = angle(c, *term, p);
     if (!b) missing(c, *term, p + ".beta", beta_allowed);
     if (!w) missing(c, *term, p + ".Omega", omega_allowed);
     terms.push_back(Harmonic{*b, *w, f.value_or(0.0)});
