@@ -86,6 +86,10 @@ TEST(PaperVocabulary, AnglesAsMultiplesOfPiOrDegrees) {
   EXPECT_EQ(phi_x("phi = \"3*pi/4\"\n"), 3 * pi / 4);
   EXPECT_EQ(phi_x("phi = \" 3 * pi / 4 \"\n"), 3 * pi / 4);
   EXPECT_EQ(phi_x("phi = \"2pi\"\n"), 2 * pi);
+  // (7 pi) / 6 and (7 / 6) pi differ in the last bit: the documented one is the first.
+  ASSERT_NE(7 * pi / 6, 7.0 / 6.0 * pi);
+  EXPECT_EQ(phi_x("phi = \"7*pi/6\"\n"), 7 * pi / 6);
+  EXPECT_EQ(phi_x("phi_deg = 210\n"), 7 * pi / 6);
   EXPECT_EQ(phi_x("phi = \"pi\"\n"), pi);
   EXPECT_EQ(phi_x("phi = \"+pi/6\"\n"), pi / 6);
   EXPECT_EQ(phi_x("phi_deg = 45\n"), pi / 4);
