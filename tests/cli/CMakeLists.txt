@@ -18,6 +18,12 @@ add_test(NAME cli_contract
                  $<TARGET_FILE:coulomb2d>)
 set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 300)
 
+# The command-line overrides of `run` (tests/scene/cli_overrides.py; the scene reader's side).
+add_test(NAME cli_overrides
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scene/cli_overrides.py
+                 $<TARGET_FILE:coulomb2d>)
+set_tests_properties(cli_overrides PROPERTIES LABELS cli TIMEOUT 300)
+
 # Uses the figure executables beside coulomb2d (denhartog, fig3).
 add_test(NAME cli_hostile_outputs
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_outputs.py
