@@ -29,6 +29,7 @@ coulomb2d_test_folder(agreement coulomb2d::reference)
 coulomb2d_test_folder(outputs coulomb2d::outputs)
 
 add_subdirectory(stress)
+include(${PROJECT_SOURCE_DIR}/fuzz/stress.cmake) # the long fuzz run (label stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

@@ -19,6 +19,7 @@
 // end of that line, provided the rest of the line is ASCII (else the lexer refuses it itself).
 #include "toml_guard.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace coulomb2d::detail {
@@ -225,21 +226,32 @@ private:
   }
   static bool is_digit(char c) { return c >= '0' && c <= '9'; }
   // A number, boolean, date or time: up to the next terminator, as toml++ looks ahead (quotes
-  // included). A date followed by a space and a digit continues as a date-time.
+  // included). After a date (10 characters besides '_', as toml++ tests them: digits and '-',
+  // the 5th and 8th '-'), a space and a digit, toml++ takes the digit and one more character
+  // whatever it is (a '#', a line end), then looks on to the next terminator; so does the lexer
+  // (found by fuzzing: `b=1979-24-27 9#` and a non-ASCII character).
   void bare_value() {
     const std::size_t start = i_;
-    for (;;) {
-      while (!eof() && !terminator(peek())) {
-        code_byte();
-        step();
-      }
-      const std::string_view tok = s_.substr(start, i_ - start);
-      const bool date = tok.size() == 10 && is_digit(tok[0]) && is_digit(tok[3]) && tok[4] == '-' &&
-                        tok[7] == '-' && is_digit(tok[9]);
-      if (!(date && peek() == ' ' && is_digit(peek(1)))) break;
+    while (!eof() && !terminator(peek())) {
+      code_byte();
       step();
     }
     if (i_ == start) anomaly("expected a value, saw " + seen());
+    std::string tok; // toml++ does not count underscores
+    for (char ch : s_.substr(start, i_ - start))
+      if (ch != '_') tok += ch;
+    const bool date =
+        tok.size() == 10 && is_digit(tok[0]) && tok[4] == '-' && tok[7] == '-' &&
+        std::all_of(tok.begin(), tok.end(), [](char ch) { return is_digit(ch) || ch == '-'; });
+    if (!(date && peek() == ' ' && is_digit(peek(1)))) return;
+    step(2);
+    if (eof()) return;
+    code_byte();
+    step();
+    while (!eof() && !terminator(peek())) {
+      code_byte();
+      step();
+    }
   }
   void value(int d) {
     code_byte();

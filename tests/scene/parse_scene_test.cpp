@@ -615,3 +615,20 @@ TEST(ParseScene, AMethodWithoutAModelNamesTheDefault) {
       << error_text(text);
   EXPECT_EQ(error_key("[system]\nmu_k = 0.1\n[run]\nmodel = \"xia\"\nmethod = \"dopri5\"\n"), "");
 }
+
+// Found by fuzzing the lexer: after a date, a space and a digit, toml++ takes one more character
+// whatever it is ('#', a line end) and looks on to the next terminator, so a non-ASCII character
+// there reached its unreachable code. A valid date-time with a comment still reads.
+TEST(ParseScene, DateSpaceDigitLooksAheadAsTomlppDoes) {
+  for (const std::string& text :
+       std::vector<std::string>{"b=1979-24-27 9#\xEF\xBB\xBD", "b=19_79-24-27 9#\xC3\xBC",
+                                "b=1979-05-27 0\n\xC3\xBC = 1\n", "b=[1979-05-27 0#\xC3\xBC]",
+                                "b={c=1979-05-27 0,\xC3\xBC}"}) {
+    EXPECT_EQ(error_key(text), "(syntax)") << text;
+    EXPECT_NE(error_text(text).find("a non-ASCII character outside a string or comment"),
+              std::string::npos)
+        << error_text(text);
+  }
+  EXPECT_EQ(error_key("title = 1979-05-27 07:32:00 # \xC3\xBC\n"), "title"); // a date-time
+  EXPECT_EQ(error_key("title = 1979-05-27 # 1 \xC3\xBC\n"), "title");        // a date
+}
