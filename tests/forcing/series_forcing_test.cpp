@@ -1,4 +1,4 @@
-// Arbitrary excitation (issue 9): a sampled time series in place of the harmonic forcing.
+// Arbitrary excitation: a sampled time series in place of the harmonic forcing.
 #include <gtest/gtest.h>
 
 #include <cmath>

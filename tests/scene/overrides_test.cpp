@@ -29,7 +29,7 @@ std::string error_text(const std::string& text, const c2::SceneOverrides& o) {
 
 } // namespace
 
-// The issue: "give run.period or run.duration" was the message, and --duration 500 failed with
+// Reported by a new user: "give run.period or run.duration" was the message, and --duration 500 failed with
 // it, because the file was validated before the overrides were applied.
 TEST(Overrides, ADurationFixesIncommensurateFrequencies) {
   EXPECT_NE(error_text(incommensurate, {}).find("run.period | o.toml: run.period: missing"),

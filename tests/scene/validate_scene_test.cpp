@@ -215,8 +215,8 @@ TEST(DidYouMean, InMessages) {
   EXPECT_NE(far.find("[system] allows: xi, xi_x, xi_y, mu_s, mu_k"), std::string::npos);
 }
 
-// Time series are built in code only for now (the scene key `series` is refused): a series scene
-// needs run.period or run.duration, and its run must not outlast the series.
+// A series built in code obeys the file's rules: it needs run.period or run.duration, it must
+// cover the run (start at t <= 0, end after the run) unless it is extended.
 TEST(ValidateScene, TimeSeriesForcing) {
   c2::Scene s = fig6();
   auto series = std::make_shared<const c2::Series>(std::vector<double>{0.0, 50.0, 100.0},
@@ -234,6 +234,18 @@ TEST(ValidateScene, TimeSeriesForcing) {
   EXPECT_EQ(error_key(s), "");
   s.run.periods = 11;
   EXPECT_EQ(error_key(s), "run.periods");
+  s.run.periods = 10;
+  s.forcing.y =
+      c2::AxisForcing({}, std::make_shared<const c2::Series>(std::vector<double>{1.0, 100.0},
+                                                             std::vector<double>{0.0, 1.0},
+                                                             c2::Series::Interpolation::linear));
+  EXPECT_EQ(error_key(s), "forcing.y.series"); // starts after t = 0
+  s.forcing.y =
+      c2::AxisForcing({}, std::make_shared<const c2::Series>(
+                              std::vector<double>{1.0, 100.0}, std::vector<double>{0.0, 1.0},
+                              c2::Series::Interpolation::linear, c2::Series::Extension::hold));
+  s.run.periods = 1000;
+  EXPECT_EQ(error_key(s), "");
 }
 
 // ---- one default everywhere, one set of rules ----
