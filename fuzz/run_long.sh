@@ -8,6 +8,7 @@
 set -euo pipefail
 src=$1 work=$2 scene_s=$3 series_s=$4
 mkdir -p "$work/artifacts" "$work/scene-corpus" "$work/series-corpus"
+rm -f "$work/artifacts"/* # this run's findings only (the corpora are kept)
 build=$work/build
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$src" -B "$build" -DCOULOMB2D_FUZZ=ON \
@@ -30,5 +31,5 @@ run() { # name seconds corpus seeds... ; prints libFuzzer's closing count
 }
 run scene_fuzz "$scene_s" "$work/scene-corpus" -dict="$src/fuzz/scene.dict" "$src/tests/scene/invalid"
 run series_fuzz "$series_s" "$work/series-corpus" "$src/fuzz/series_seeds" "$src/tests/scene/data"
-ls "$work/artifacts"
+[ "$status" -eq 0 ] || ls "$work/artifacts"
 exit $status
