@@ -16,12 +16,14 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 cmake --build "$build" --target scene_fuzz series_fuzz -j2 >"$work/build.log"
 status=0
-run() { # name seconds corpus seeds... ; prints libFuzzer's closing count
+run() { # name seconds corpus [options and seed folders...]; prints libFuzzer's closing count
   local name=$1 seconds=$2 corpus=$3
   shift 3
   echo "$name: $seconds s, one worker"
+  # The corpus folder comes first: libFuzzer writes the inputs it finds into the first folder
+  # only, and the others (the source tree's seeds) must stay untouched.
   if ! "$build/fuzz/$name" -max_total_time="$seconds" -timeout=10 -max_len=4096 \
-    -artifact_prefix="$work/artifacts/" -print_final_stats=1 "$@" "$corpus" \
+    -artifact_prefix="$work/artifacts/" -print_final_stats=1 "$corpus" "$@" \
     >"$work/$name.log" 2>&1; then
     status=1
     echo "$name FOUND A FAILURE: see $work/$name.log and $work/artifacts/" >&2
