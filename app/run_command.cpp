@@ -48,15 +48,15 @@ int bad(const std::string& what) {
 // validated, once; a refusal names the flag and echoes its value as typed. 0, or exit code 2.
 int load_scene(const RunArgs& a, Scene& scene) {
   SceneOverrides o;
-  if (!a.model.empty()) o.push_back({"run.model", a.model, "--model"});
-  if (!a.method.empty()) o.push_back({"run.method", a.method, "--method"});
+  if (!a.model.empty()) o.push_back({"run.model", a.model, "--model", a.model});
+  if (!a.method.empty()) o.push_back({"run.method", a.method, "--method", a.method});
   for (auto [key, flag, v] : {std::tuple{"run.alpha", "--alpha", a.alpha},
                               {"run.dt", "--dt", a.dt},
                               {"run.rtol", "--rtol", a.rtol},
                               {"run.atol", "--atol", a.atol},
                               {"run.periods", "--periods", a.periods},
                               {"run.duration", "--duration", a.duration}})
-    if (v) o.push_back({key, *v, flag});
+    if (v) o.push_back({key, *v, flag, a.given.count(flag) ? a.given.at(flag) : ""});
   try {
     scene = read_scene(a.scene, o);
   } catch (const SceneError& e) {

@@ -25,6 +25,8 @@
 #include <numeric>
 #include <sstream>
 #include <system_error>
+#include <type_traits>
+#include <variant>
 
 namespace coulomb2d {
 
@@ -176,7 +178,12 @@ struct Context {
   std::string xi_y_key = "system.xi_y";
   bool harmonics_syntax[2] = {false, false};
   // Keys set by an override, and its name ("--duration"): messages say where a value came from.
-  std::map<std::string, std::string> origin;
+  struct Origin {
+    std::string name;    // "--duration"
+    std::string typed;   // the value as typed, or as printed when not given
+    std::string printed; // " = VALUE" as the rules print it
+  };
+  std::map<std::string, Origin> origin;
   // A file that does not name run.model: the default, exact, is named in method messages.
   bool model_defaulted = false;
 
@@ -195,8 +202,16 @@ struct Context {
     // Keys from the file may be long or hold any character: key() is what the message shows.
     const std::string shown = printable(key, 200);
     const auto o = origin.find(key);
-    const std::string from = o == origin.end() ? "" : " (set by " + printable(o->second, 80) + ")";
-    throw SceneError(file, shown, prefix(key) + shown + from + rest, allowed);
+    if (o == origin.end()) throw SceneError(file, shown, prefix(key) + shown + rest, allowed);
+    // Set by an override: its name and value as typed first, the key after, e.g.
+    // `scene.toml: --alpha = -1e-300 (run.alpha): must be ...`.
+    const Origin& from = o->second;
+    const bool has_value = rest.rfind(from.printed, 0) == 0;
+    throw SceneError(file, shown,
+                     prefix(key) + printable(from.name, 80) +
+                         (has_value ? " = " + printable(from.typed, 200) : std::string()) + " (" +
+                         shown + ")" + (has_value ? rest.substr(from.printed.size()) : rest),
+                     allowed);
   }
   void note(const std::string& key, const toml::source_region& r) { where.emplace(key, r.begin); }
 };
@@ -867,7 +882,20 @@ void apply_overrides(Context& c, toml::table& doc, const SceneOverrides& overrid
   bool method_overridden = false;
   for (const SceneOverride& o : overrides) method_overridden |= o.key == "run.method";
   for (const SceneOverride& o : overrides) {
-    c.origin[o.key] = o.origin;
+    const std::string printed = std::visit(
+        [](const auto& v) -> std::string {
+          using V = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<V, std::string>)
+            return in_quotes(v);
+          else if constexpr (std::is_same_v<V, bool>)
+            return v ? "true" : "false";
+          else if constexpr (std::is_same_v<V, long long>)
+            return std::to_string(v);
+          else
+            return number_text(v);
+        },
+        o.value);
+    c.origin[o.key] = {o.origin, o.typed.empty() ? printed : o.typed, " = " + printed};
     toml::table* t = &doc;
     std::string path;
     std::size_t start = 0;

@@ -193,7 +193,7 @@ try:
     for args, needle in ((["--alpha", "-1e-300"], "--alpha = -1e-300"),
                          (["--periods", "0"], "--periods = 0"),
                          (["--out", ""], '--out ""'),
-                         (["--model", "nope"], "--model nope")):
+                         (["--model", "nope"], "--model = nope")):
         rc, out, err = run(exe, ["run", scene6, *args, "--json"])
         c.check(f"run {' '.join(args) or '(empty)'}: exit 2, echoes the value as typed",
                 rc == 2 and needle in err and not json_objects(out), f"rc={rc} {err.strip()[:160]!r}")

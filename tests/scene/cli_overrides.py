@@ -46,7 +46,7 @@ with tempfile.TemporaryDirectory(prefix="coulomb2d-overrides-") as d:
           err + out[:200])
     rc, out, err = run(inc, "--duration", "5e9")
     check("--duration 5e9: exit 2, names the flag and the key",
-          rc == 2 and "run.duration (set by --duration) = 5e+09" in err, err)
+          rc == 2 and "--duration = 5e9 (run.duration): must be" in err, err)
 
     plain = scene("plain.toml", "[system]\nxi = 1.0\nmu_k = 0.4\n[forcing.x]\nbeta = 0.5\n"
                                 "Omega = 0.2\n[run]\nperiods = 1\n")
@@ -56,8 +56,8 @@ with tempfile.TemporaryDirectory(prefix="coulomb2d-overrides-") as d:
                              ("--duration", "-3", "run.duration"),
                              ("--model", "xai", "run.model"), ("--method", "rk5", "run.method")]:
         rc, out, err = run(plain, flag, value)
-        check(f"{flag} {value}: exit 2, '{key} (set by {flag}) = {value}'",
-              rc == 2 and f"{key} (set by {flag}) = " in err and value.strip("-") in err, err)
+        check(f"{flag} {value}: exit 2, '{flag} = {value} ({key})', the value as typed",
+              rc == 2 and f"{flag} = {value} ({key})" in err, err)
     rc, out, err = run(plain, "--model", "xai")
     check("--model xai: did you mean 'xia'?", "did you mean 'xia'?" in err, err)
     rc, out, err = run(plain, "--json")
@@ -74,7 +74,7 @@ with tempfile.TemporaryDirectory(prefix="coulomb2d-overrides-") as d:
           rc == 0 and json.loads(out)["model"] == "exact", err + out[:200])
     rc, out, err = run(rk4, "--method", "event")
     check("--method event on a xia scene: exit 2, does not fit model \"xia\"",
-          rc == 2 and "run.method (set by --method) = \"event\": does not fit model \"xia\"" in err,
+          rc == 2 and "--method = event (run.method): does not fit model \"xia\"" in err,
           err)
 
 print(f"{passed} passed, {failed} failed")

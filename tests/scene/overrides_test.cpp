@@ -29,8 +29,8 @@ std::string error_text(const std::string& text, const c2::SceneOverrides& o) {
 
 } // namespace
 
-// Reported by a new user: "give run.period or run.duration" was the message, and --duration 500 failed with
-// it, because the file was validated before the overrides were applied.
+// Reported by a new user: "give run.period or run.duration" was the message, and --duration 500
+// failed with it, because the file was validated before the overrides were applied.
 TEST(Overrides, ADurationFixesIncommensurateFrequencies) {
   EXPECT_NE(error_text(incommensurate, {}).find("run.period | o.toml: run.period: missing"),
             std::string::npos);
@@ -43,24 +43,24 @@ TEST(Overrides, ADurationFixesIncommensurateFrequencies) {
 
 TEST(Overrides, MessagesNameTheFlag) {
   EXPECT_EQ(error_text(incommensurate, {flag("run.duration", 5e9)}),
-            "run.duration | o.toml: run.duration (set by --duration) = 5e+09: must be a finite "
-            "number > 0 and <= 1e9");
+            "run.duration | o.toml: --duration = 5e+09 (run.duration): must be a finite number > 0 "
+            "and <= 1e9");
   // The value as given, not rounded to six decimals.
   EXPECT_EQ(error_text("[system]\nmu_k = 0\n", {flag("run.alpha", -1e-300)}),
-            "run.alpha | o.toml: run.alpha (set by --alpha) = -1e-300: must be a finite number > 0 "
-            "and <= 1e12");
+            "run.alpha | o.toml: --alpha = -1e-300 (run.alpha): must be a finite number > 0 and <= "
+            "1e12");
   EXPECT_NE(error_text("[system]\nmu_k = 0\n", {{"run.model", std::string("xai"), "--model"}})
-                .find("run.model (set by --model) = \"xai\": must be one of"),
+                .find("--model = \"xai\" (run.model): must be one of"),
             std::string::npos);
   EXPECT_NE(error_text("[system]\nmu_k = 0\n", {flag("run.periods", 1e12)})
-                .find("run.periods (set by --periods) = 1e+12: the run would last"),
+                .find("--periods = 1e+12 (run.periods): the run would last"),
             std::string::npos);
   EXPECT_NE(error_text("[system]\nmu_k = 0\n[run]\nmodel = \"xia\"\nmethod = \"rk4\"\n",
                        {flag("run.dt", 1e6)})
-                .find("run.dt (set by --dt) = 1e+06: must be at most the run length"),
+                .find("--dt = 1e+06 (run.dt): must be at most the run length"),
             std::string::npos);
   EXPECT_NE(error_text("[system]\nmu_k = 0\n", {flag("run.frobnicate", 1)})
-                .find("run.frobnicate (set by --frobnicate): unknown key"),
+                .find("--frobnicate (run.frobnicate): unknown key"),
             std::string::npos);
   EXPECT_NE(error_text("run = 5\n[system]\nmu_k = 0\n", {flag("run.alpha", 1)})
                 .find("run | o.toml:1:7: run = 5: is not a table, so --alpha cannot set run.alpha"),
@@ -97,6 +97,17 @@ TEST(Overrides, ChangingTheModelDropsTheFilesMethod) {
                                {"run.method", std::string("moreau"), "--method"}});
   EXPECT_EQ(both.run.method, c2::Method::moreau);
   EXPECT_NE(error_text(rk4, {{"run.method", std::string("event"), "--method"}})
-                .find("run.method (set by --method) = \"event\": does not fit model \"xia\""),
+                .find("--method = \"event\" (run.method): does not fit model \"xia\""),
             std::string::npos);
+}
+
+// The value as the user typed it, when the override carries it (the command line does).
+TEST(Overrides, TheValueAsTyped) {
+  EXPECT_EQ(error_text("[system]\nmu_k = 0\n", {{"run.alpha", -1e-300, "--alpha", "-1E-300"}}),
+            "run.alpha | o.toml: --alpha = -1E-300 (run.alpha): must be a finite number > 0 and <= "
+            "1e12");
+  EXPECT_NE(
+      error_text("[system]\nmu_k = 0\n", {{"run.model", std::string("nope"), "--model", "nope"}})
+          .find("o.toml: --model = nope (run.model): must be one of"),
+      std::string::npos);
 }

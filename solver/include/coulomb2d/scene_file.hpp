@@ -27,13 +27,15 @@ inline constexpr int scene_max_depth = 16;
 /// A value that replaces (or adds) one key of a scene file, e.g. from a command-line flag or a
 /// keyword argument. The scene reader puts it into the TOML document before it reads the
 /// structure, so the file's values and the overrides obey the same rules and are validated
-/// together, once; messages about the key say `run.duration (set by --duration) = ...`.
+/// together, once; a message about the key names the override first, with its value as typed:
+/// `scene.toml: --duration = 5e9 (run.duration): must be a finite number > 0 and <= 1e9`.
 /// An override of run.model that changes the model drops the file's run.method (chosen for the
 /// file's model) unless run.method is overridden too.
 struct SceneOverride {
   std::string key; ///< a dotted TOML key of tables: "run.duration", "forcing.x.beta"
   std::variant<double, long long, bool, std::string> value;
-  std::string origin; ///< what set it, as messages name it: "--duration"
+  std::string origin;     ///< what set it, as messages name it: "--duration"
+  std::string typed = {}; ///< the value as typed, for messages (empty: as printed)
 };
 using SceneOverrides = std::vector<SceneOverride>;
 
