@@ -77,5 +77,5 @@ with tempfile.TemporaryDirectory(prefix="coulomb2d-overrides-") as d:
           rc == 2 and "--method = event (run.method): does not fit model \"xia\"" in err,
           err)
 
-print(f"{passed} passed, {failed} failed")
+print(f"{passed} passed, {failed} failed, 0 skipped")
 sys.exit(1 if failed else 0)
