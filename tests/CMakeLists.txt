@@ -45,6 +45,7 @@ add_test(NAME mutation COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}
 set_tests_properties(mutation PROPERTIES LABELS mutation TIMEOUT 14400)
 
 add_subdirectory(stress)
+include(${PROJECT_SOURCE_DIR}/fuzz/stress.cmake) # the long fuzz run (label stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

@@ -9,6 +9,9 @@
 
 #include <toml++/toml.h>
 
+#include "coulomb2d/series_csv.hpp"
+#include "toml_guard.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -18,8 +21,12 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <numbers>
+#include <numeric>
 #include <sstream>
 #include <system_error>
+#include <type_traits>
+#include <variant>
 
 namespace coulomb2d {
 
@@ -54,9 +61,9 @@ const std::string resultant_allowed = "one of \"consistent\", \"literal\"";
 const std::vector<std::string> top_keys{"title", "system", "forcing", "start", "run"};
 const std::vector<std::string> system_keys{"xi", "xi_x", "xi_y", "mu_s", "mu_k"};
 const std::vector<std::string> forcing_keys{"x", "y"};
-const std::vector<std::string> axis_keys{"beta",      "Omega",  "phi",
-                                         "harmonics", "series", "interpolation"};
-const std::vector<std::string> term_keys{"beta", "Omega", "phi"};
+const std::vector<std::string> axis_keys{
+    "beta", "Omega", "phi", "phi_deg", "harmonics", "series", "column", "interpolation", "extend"};
+const std::vector<std::string> term_keys{"beta", "Omega", "phi", "phi_deg"};
 const std::vector<std::string> start_keys{"x", "y", "vx", "vy"};
 const std::vector<std::string> run_keys{"model",
                                         "method",
@@ -170,6 +177,15 @@ struct Context {
   std::string xi_x_key = "system.xi_x";
   std::string xi_y_key = "system.xi_y";
   bool harmonics_syntax[2] = {false, false};
+  // Keys set by an override, and its name ("--duration"): messages say where a value came from.
+  struct Origin {
+    std::string name;    // "--duration"
+    std::string typed;   // the value as typed, or as printed when not given
+    std::string printed; // " = VALUE" as the rules print it
+  };
+  std::map<std::string, Origin> origin;
+  // A file that does not name run.model: the default, exact, is named in method messages.
+  bool model_defaulted = false;
 
   std::string label() const {
     return file.empty() ? std::string("<scene>") : printable(file, 4096);
@@ -185,7 +201,17 @@ struct Context {
                          const std::string& allowed = {}) const {
     // Keys from the file may be long or hold any character: key() is what the message shows.
     const std::string shown = printable(key, 200);
-    throw SceneError(file, shown, prefix(key) + shown + rest, allowed);
+    const auto o = origin.find(key);
+    if (o == origin.end()) throw SceneError(file, shown, prefix(key) + shown + rest, allowed);
+    // Set by an override: its name and value as typed first, the key after, e.g.
+    // `scene.toml: --alpha = -1e-300 (run.alpha): must be ...`.
+    const Origin& from = o->second;
+    const bool has_value = rest.rfind(from.printed, 0) == 0;
+    throw SceneError(file, shown,
+                     prefix(key) + printable(from.name, 80) +
+                         (has_value ? " = " + printable(from.typed, 200) : std::string()) + " (" +
+                         shown + ")" + (has_value ? rest.substr(from.printed.size()) : rest),
+                     allowed);
   }
   void note(const std::string& key, const toml::source_region& r) { where.emplace(key, r.begin); }
 };
@@ -215,23 +241,87 @@ std::optional<std::string> home_of(std::string_view key) {
   return std::nullopt;
 }
 
+// A hint in the paper's vocabulary for a key the scene does not know (before "did you mean": the
+// nearest key by spelling is the wrong one for `mu`, which is 2 edits from `xi`). `path` is the
+// table the key stands in; `value` its value, quoted in the hint when it is a number.
+std::optional<std::string> paper_hint(const std::string& path, std::string_view key,
+                                      const toml::node& value) {
+  std::string k(key);
+  std::transform(k.begin(), k.end(), k.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  std::optional<double> v;
+  if (const auto* i = value.as_integer()) v = static_cast<double>(i->get());
+  if (const auto* f = value.as_floating_point()) v = f->get();
+  const auto is = [&](std::initializer_list<const char*> names) {
+    return std::any_of(names.begin(), names.end(), [&](const char* n) { return k == n; });
+  };
+  const std::string V = v ? number_text(*v) : "...";
+  const std::string twice = v ? number_text(2 * *v) : "2 zeta";
+  const bool sys = path == "system" || path.empty();
+  const std::string in = path.empty() ? "in [system], " : "";
+  const bool axis =
+      path == "forcing.x" || path == "forcing.y" ||
+      (path.rfind("forcing.", 0) == 0 && path.find(".harmonics[") != std::string::npos);
+  const char* convert = "the scene is dimensionless (m = k = N = 1): convert physical values as "
+                        "in docs/scene-files.md, \"Physical quantities\"";
+  if (sys && (is({"zeta", "zeta_x", "zeta_y"}))) {
+    const std::string xi = "xi" + k.substr(4);
+    return in + "write " + xi + " = " + V + " if this is the paper's caption zeta (the captions " +
+           "of Figs. 6-7 write zeta for xi; docs/physics.md, errata 10), or " + xi + " = " + twice +
+           " if it is a damping ratio (xi = c / sqrt(k m) = 2 zeta)";
+  }
+  if (sys && is({"mu", "mu_0", "mu_c", "mu_coulomb", "friction"}))
+    return in + "Coulomb friction has two coefficients: write mu_k = " + V +
+           " (kinetic); mu_s (static) defaults to mu_k";
+  if (sys && is({"mu_kinetic", "mu_dynamic", "mu_d", "mu_kin"})) return in + "write mu_k = " + V;
+  if (sys && is({"mu_static", "mu_st", "mu_stat"})) return in + "write mu_s = " + V;
+  if (sys && is({"c", "damping", "m", "mass", "k", "stiffness", "n", "normal_force"}))
+    return std::string(convert) + " (xi = c / sqrt(k m))";
+  if (axis && is({"f0", "f", "amplitude", "force"}))
+    return std::string("write beta = F0 / N (the dimensionless amplitude); ") + convert;
+  if (axis && key == "omega")
+    return std::string(
+        "did you mean 'Omega'? (the dimensionless frequency, Omega = omega sqrt(m/k) "
+        "for a physical omega in rad/s)");
+  if (axis && is({"phase", "phi_rad"}))
+    return std::string("write phi (radians, a number or a string such as \"pi/4\") or phi_deg "
+                       "(degrees)");
+  for (const char* base : {"beta", "omega", "phi", "phi_deg"})
+    for (const char* ax : {"x", "y"})
+      if (k == std::string(base) + "_" + ax && (axis || path == "forcing" || path.empty())) {
+        const std::string name = std::string(key.substr(0, key.size() - 2));
+        return "write " + name + " = " + V + " in [forcing." + ax + "] (the table names the axis)";
+      }
+  if (path == "start" && is({"x0", "y0", "vx0", "vy0"}))
+    return "write " + std::string(key.substr(0, key.size() - 1)) + " = " + V;
+  if (path == "run" && is({"t", "t_end", "tmax", "t_max", "time", "end", "length"}))
+    return std::string("write duration = ") + V +
+           " (time units) or periods = ... (statistics periods)";
+  return std::nullopt;
+}
+
 // Unknown keys first, before any value is read: a misspelt required key reads as a misspelling,
 // not as a missing key. The first unknown key in file order is reported.
 void check_keys(Context& c, const toml::table& t, const std::string& path, const std::string& place,
                 const std::vector<std::string>& allowed) {
   const toml::key* first = nullptr;
+  const toml::node* value = nullptr;
   for (auto&& [k, v] : t) {
     if (std::find(allowed.begin(), allowed.end(), k.str()) != allowed.end()) continue;
     const auto& b = k.source().begin;
     if (!first || b.line < first->source().begin.line ||
-        (b.line == first->source().begin.line && b.column < first->source().begin.column))
+        (b.line == first->source().begin.line && b.column < first->source().begin.column)) {
       first = &k;
+      value = &v;
+    }
   }
   if (!first) return;
   const std::string key = dotted(path, first->str());
   c.note(key, first->source());
   std::string rest = ": unknown key";
-  if (const auto m = closest_match(first->str(), allowed)) {
+  if (const auto h = paper_hint(path, first->str(), *value)) {
+    rest += "; " + *h;
+  } else if (const auto m = closest_match(first->str(), allowed)) {
     rest += "; did you mean '" + *m + "'?";
   } else if (const auto home = home_of(first->str())) {
     rest += "; '" + std::string(first->str()) + "' belongs in " + *home;
@@ -390,9 +480,13 @@ void validate(const Scene& s, const Context& c) {
   const auto fits = methods_for(r.model);
   if (std::find(fits.begin(), fits.end(), r.method) == fits.end()) {
     const std::string allowed = method_list(r.model);
+    const std::string model = "\"" + std::string(to_string(r.model)) + "\"";
     c.fail("run.method",
-           " = \"" + std::string(to_string(r.method)) + "\": does not fit model \"" +
-               std::string(to_string(r.model)) + "\"; must be one of " + allowed +
+           " = \"" + std::string(to_string(r.method)) + "\": does not fit model " + model +
+               (c.model_defaulted ? " (the default: the scene names no run.model; give "
+                                    "run.model = \"xia\" for Xia's model)"
+                                  : "") +
+               "; must be one of " + allowed +
                " (dopri5, rk4, rosenbrock4 integrate the xia models; event and moreau solve the "
                "exact model)",
            allowed);
@@ -427,13 +521,26 @@ void validate(const Scene& s, const Context& c) {
                "); at most 1e9 time units are allowed: lower run.periods or run.period, or give "
                "run.duration",
            periods_allowed);
-  for (int a = 0; a < 2; ++a)
-    if (const Series* ser = axes[a]->series(); ser && !(length <= ser->end()))
+  // A series must cover the run, t = 0 ... length, unless the scene extends it.
+  for (int a = 0; a < 2; ++a) {
+    const Series* ser = axes[a]->series();
+    if (!ser || ser->extension() != Series::Extension::none) continue;
+    const std::string axis = a == 0 ? "forcing.x" : "forcing.y";
+    const std::string extend =
+        "give " + axis + ".extend = \"hold\" (its end values), \"zero\" or \"periodic\"";
+    const std::string span = "t = " + number_text(ser->begin()) + " ... " + number_text(ser->end());
+    if (ser->begin() > 0)
+      c.fail(axis + ".series",
+             ": the series starts at t = " + number_text(ser->begin()) +
+                 ", after the run starts (t = 0); " + extend + ", or start the series at t <= 0",
+             "a series that covers the run, t = 0 ... its end, or " + axis + ".extend");
+    if (!(length <= ser->end()))
       c.fail(r.duration ? "run.duration" : "run.periods",
-             ": the run lasts " + number_text(length) + " time units, longer than the series of " +
-                 (a == 0 ? "forcing.x" : "forcing.y") +
-                 " (it ends at t = " + number_text(ser->end()) + ")",
-             "a run no longer than the forcing series");
+             ": the run lasts " + number_text(length) + " time units (t = 0 ... " +
+                 number_text(length) + "), longer than the series of " + axis + " (" + span +
+                 "); shorten the run or " + extend,
+             "a run no longer than the forcing series, or " + axis + ".extend");
+  }
   const Method m = effective_method(r);
   if ((m == Method::rk4 || m == Method::moreau) && !(r.dt <= length))
     c.fail("run.dt",
@@ -442,103 +549,92 @@ void validate(const Scene& s, const Context& c) {
            dt_allowed);
 }
 
-// ---- a guard in front of toml++ ----
+// ---- angles: phi in radians (a number, or a multiple of pi as a string), or phi_deg ----
 
-// toml++ 3.3.0 (Debian 12) reaches __builtin_unreachable(), i.e. undefined behaviour, when it
-// classifies some non-ASCII code points as whitespace or not (unicode_autogenerated.h,
-// is_non_ascii_horizontal_whitespace; marzer/tomlplusplus#190 and #295, found here by
-// fuzz/scene_fuzz.cpp). It does so for a non-ASCII character outside strings and comments, and
-// in a multi-line basic string right after a backslash (and its whitespace). Outside strings and
-// comments TOML 1.0 allows only ASCII anyway; the string case is valid TOML that no scene needs.
-// This scan finds both before toml++ sees the text.
-struct Unsafe {
-  toml::source_position where;
-  std::string why;
-};
+const std::string angle_allowed =
+    "a finite number of radians with magnitude <= 1e12, or a string N*pi/M such as \"pi/4\", "
+    "\"-pi/2\", \"3*pi/4\", \"2pi\" (N, M integers from 1 to 1e9)";
+const std::string degrees_allowed = "a finite number of degrees with magnitude <= 1e12";
 
-std::optional<Unsafe> unsafe_for_tomlplusplus(std::string_view s) {
-  enum class In { code, comment, basic, literal, ml_basic, ml_literal } in = In::code;
-  toml::source_position pos{1, 1};
+// "[-]pi", "[-]N*pi", "[-]Npi", "[-]pi/M", "[-]N*pi/M" (blanks around * and / allowed), exactly:
+// the value is N * pi / M in double precision, as `N * M_PI / M` in C or Python; nullopt for any
+// other text.
+std::optional<double> pi_multiple(std::string_view s) {
   std::size_t i = 0;
-  if (s.substr(0, 3) == "\xEF\xBB\xBF") i = 3; // a UTF-8 byte order mark is fine
-  if (s.substr(0, 2) == "\xFF\xFE" || s.substr(0, 2) == "\xFE\xFF")
-    return Unsafe{pos, "not valid TOML: the file starts with a UTF-16 byte order mark; TOML "
-                       "files are UTF-8"};
-  // Advances over one byte, keeping the position in code points as toml++ counts them.
-  const auto step = [&] {
-    const auto u = static_cast<unsigned char>(s[i]);
-    if (u == '\n') {
-      ++pos.line;
-      pos.column = 1;
-    } else if ((u & 0xC0) != 0x80) {
-      ++pos.column;
-    }
-    ++i;
+  const auto blanks = [&] {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
   };
-  const auto at = [&](std::string_view what) { return s.substr(i, what.size()) == what; };
-  const auto non_ascii = [&] { return i < s.size() && static_cast<unsigned char>(s[i]) >= 0x80; };
-  while (i < s.size()) {
-    const char ch = s[i];
-    switch (in) {
-    case In::code:
-      if (non_ascii())
-        return Unsafe{pos, "not valid TOML: a non-ASCII character outside a string or comment"};
-      if (ch == '#')
-        in = In::comment;
-      else if (at("\"\"\""))
-        in = In::ml_basic, step(), step();
-      else if (at("'''"))
-        in = In::ml_literal, step(), step();
-      else if (ch == '"')
-        in = In::basic;
-      else if (ch == '\'')
-        in = In::literal;
-      step();
-      break;
-    case In::comment:
-      if (ch == '\n') in = In::code;
-      step();
-      break;
-    case In::basic:
-      if (ch == '\\' && i + 1 < s.size())
-        step();
-      else if (ch == '"' || ch == '\n')
-        in = In::code;
-      step();
-      break;
-    case In::literal:
-      if (ch == '\'' || ch == '\n') in = In::code;
-      step();
-      break;
-    case In::ml_basic:
-      if (ch == '\\') {
-        step();
-        bool line_ending = false;
-        while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r' || s[i] == '\n')) {
-          step();
-          line_ending = true;
-        }
-        if (non_ascii())
-          return Unsafe{pos, "unsupported TOML: a non-ASCII character right after a backslash "
-                             "in a multi-line string (the TOML library mishandles it; escape it "
-                             "as \\uXXXX)"};
-        if (!line_ending && i < s.size()) step(); // the escaped character
-      } else if (at("\"\"\"")) {
-        while (i < s.size() && s[i] == '"') step();
-        in = In::code;
-      } else {
-        step();
-      }
-      break;
-    case In::ml_literal:
-      if (at("'''")) {
-        while (i < s.size() && s[i] == '\'') step();
-        in = In::code;
-      } else {
-        step();
-      }
-      break;
+  const auto integer = [&]() -> std::optional<double> {
+    const std::size_t b = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9' && i - b < 10) ++i;
+    if (i == b || (i < s.size() && s[i] >= '0' && s[i] <= '9')) return std::nullopt;
+    double v = 0;
+    for (std::size_t k = b; k < i; ++k) v = 10 * v + (s[k] - '0');
+    if (v < 1 || v > 1e9) return std::nullopt;
+    return v;
+  };
+  blanks();
+  double sign = 1;
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) sign = s[i++] == '-' ? -1 : 1;
+  blanks();
+  double N = 1, M = 1;
+  if (i < s.size() && s[i] >= '0' && s[i] <= '9') {
+    const auto n = integer();
+    if (!n) return std::nullopt;
+    N = *n;
+    blanks();
+    if (i < s.size() && s[i] == '*') ++i, blanks();
+  }
+  if (s.substr(i, 2) != "pi") return std::nullopt;
+  i += 2;
+  blanks();
+  if (i < s.size() && s[i] == '/') {
+    ++i;
+    blanks();
+    const auto m = integer();
+    if (!m) return std::nullopt;
+    M = *m;
+    blanks();
+  }
+  if (i != s.size()) return std::nullopt;
+  return sign * (N * std::numbers::pi / M);
+}
+
+// Degrees to radians. A whole number of degrees d is the fraction p/q = d/180 in lowest terms,
+// and p * pi / q as pi_multiple computes it (phi_deg = 45 is bit for bit phi = "pi/4");
+// otherwise d * pi / 180.
+double radians_of_degrees(double d) {
+  if (d == std::floor(d) && std::abs(d) <= 1e15) {
+    const auto p = static_cast<long long>(d);
+    const long long g = std::gcd(p < 0 ? -p : p, 180LL);
+    if (g > 0) return static_cast<double>(p / g) * std::numbers::pi / static_cast<double>(180 / g);
+  }
+  return d * std::numbers::pi / 180.0;
+}
+
+std::optional<double> angle(Context& c, const toml::table& t, const std::string& path) {
+  const toml::node* rad = t.get("phi");
+  const toml::node* deg = t.get("phi_deg");
+  const std::string rad_key = dotted(path, "phi"), deg_key = dotted(path, "phi_deg");
+  if (rad && deg) {
+    c.note(deg_key, deg->source());
+    c.fail(deg_key, ": give either phi (radians) or phi_deg (degrees), not both", "phi or phi_deg");
+  }
+  if (rad) {
+    c.note(rad_key, rad->source());
+    if (const auto* str = rad->as_string()) {
+      if (const auto v = pi_multiple(str->get())) return v;
+      c.fail(rad_key,
+             " = " + in_quotes(str->get()) + ": not a multiple of pi; must be " + angle_allowed,
+             angle_allowed);
     }
+    return number(c, t, path, "phi", angle_allowed);
+  }
+  if (deg) {
+    const auto d = number(c, t, path, "phi_deg", degrees_allowed);
+    if (!(std::isfinite(*d) && std::abs(*d) <= max_mag))
+      c.fail(deg_key, " = " + number_text(*d) + ": must be " + degrees_allowed, degrees_allowed);
+    return radians_of_degrees(*d);
   }
   return std::nullopt;
 }
@@ -547,41 +643,84 @@ std::optional<Unsafe> unsafe_for_tomlplusplus(std::string_view s) {
 
 AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path, bool& syntax) {
   check_keys(c, t, path, "[" + path + "]", axis_keys);
-  // A time series (issue 9): series = "F.csv" (relative to the scene file), interpolation =
-  // "linear" (default) or "cubic"; it stands alone on its axis.
-  const std::string series_allowed = "a CSV file name (header line, then rows t,F)";
+  // A time series: series = "F.csv" (relative to the scene file), the column of F when the file
+  // has several, the interpolation, the extension beyond the samples; it stands alone on its axis.
+  const std::string series_allowed =
+      "a CSV file name (rows t,F or t,F1,F2,...; docs/scene-files.md)";
+  const std::string column_allowed =
+      "a column of the series file: its header name (a string) or its number (2 for the first "
+      "column after the time)";
+  const std::string extend_allowed = "one of \"hold\", \"zero\", \"periodic\"";
   const auto series = string(c, t, path, "series", series_allowed);
   const auto how = string(c, t, path, "interpolation", "\"linear\" or \"cubic\"");
-  if (how && !series)
-    c.fail(dotted(path, "interpolation"), ": applies to a time series; give series = \"F.csv\"",
-           "only with series");
+  const auto extend = string(c, t, path, "extend", extend_allowed);
+  const toml::node* column = t.get("column");
+  for (const auto& [k, given] : {std::pair{"interpolation", how.has_value()},
+                                 {"column", column != nullptr},
+                                 {"extend", extend.has_value()}})
+    if (given && !series)
+      c.fail(dotted(path, k), ": applies to a time series; give series = \"F.csv\"",
+             "only with series");
   if (series) {
     const std::string key = dotted(path, "series");
-    for (const char* k : {"beta", "Omega", "phi", "harmonics"})
+    for (const char* k : {"beta", "Omega", "phi", "phi_deg", "harmonics"})
       if (t.get(k))
         c.fail(key,
                std::string(": a time series cannot be combined with ") + k + " in [" + path + "]",
                "series alone");
-    Series::Interpolation interp = Series::Interpolation::linear;
+    SeriesFile src;
     if (how && *how == "cubic") {
-      interp = Series::Interpolation::cubic;
+      src.interpolation = Series::Interpolation::cubic;
     } else if (how && *how != "linear") {
-      c.fail(dotted(path, "interpolation"),
-             " = \"" + printable(*how, 64) + "\": must be \"linear\" or \"cubic\"",
-             "linear | cubic");
+      bad_name(c, dotted(path, "interpolation"), *how, {"linear", "cubic"},
+               "one of \"linear\", \"cubic\"");
     }
-    std::filesystem::path file = *series;
-    if (file.is_relative() && !c.file.empty())
-      file = std::filesystem::path(c.file).parent_path() / file;
+    if (extend) {
+      if (*extend == "hold")
+        src.extension = Series::Extension::hold;
+      else if (*extend == "zero")
+        src.extension = Series::Extension::zero;
+      else if (*extend == "periodic")
+        src.extension = Series::Extension::periodic;
+      else
+        bad_name(c, dotted(path, "extend"), *extend, {"hold", "zero", "periodic"}, extend_allowed);
+    }
+    const std::string column_key = dotted(path, "column");
+    if (column) {
+      c.note(column_key, column->source());
+      if (const auto* name = column->as_string()) {
+        src.column_name = name->get();
+        if (src.column_name.empty())
+          c.fail(column_key, " = \"\": must be " + column_allowed, column_allowed);
+      } else if (const auto* i = column->as_integer()) {
+        if (i->get() < 1 || i->get() > 1'000'000)
+          c.fail(column_key, " = " + std::to_string(i->get()) + ": must be " + column_allowed,
+                 column_allowed);
+        src.column_number = static_cast<int>(i->get());
+      } else {
+        wrong_type(c, column_key, *column, column_allowed);
+      }
+    }
+    src.file = *series;
+    if (src.file.is_relative() && !c.file.empty())
+      src.file = std::filesystem::path(c.file).parent_path() / src.file;
     try {
-      return AxisForcing({}, std::make_shared<const Series>(read_series_csv(file, interp)));
+      return AxisForcing({}, std::make_shared<const Series>(read_series_csv(src)));
+    } catch (const SeriesError& e) {
+      if (e.about_column()) {
+        if (!column) c.note(column_key, t.source());
+        c.fail(column_key,
+               (column ? " = " + value_text(*column) : std::string(": missing")) + ": " + e.what(),
+               column_allowed);
+      }
+      c.fail(key, " = \"" + printable(*series, 200) + "\": " + e.what(), series_allowed);
     } catch (const std::exception& e) {
       c.fail(key, " = \"" + printable(*series, 200) + "\": " + e.what(), series_allowed);
     }
   }
   const auto beta = number(c, t, path, "beta", beta_allowed);
   const auto Omega = number(c, t, path, "Omega", omega_allowed);
-  const auto phi = number(c, t, path, "phi", any_finite);
+  const auto phi = angle(c, t, path);
   const toml::node* h = t.get("harmonics");
   if (!h) {
     if (!beta) missing(c, t, dotted(path, "beta"), beta_allowed, "or give harmonics = [...]");
@@ -594,7 +733,7 @@ AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path,
       "an array of 1 to 1000 tables { beta = ..., Omega = ..., phi = ... }";
   if (beta || Omega || phi)
     c.fail(key,
-           ": harmonics = [...] cannot be combined with beta, Omega or phi in [" + path +
+           ": harmonics = [...] cannot be combined with beta, Omega, phi or phi_deg in [" + path +
                "]; put every term in the list",
            terms_allowed);
   const toml::array* arr = h->as_array();
@@ -613,7 +752,7 @@ AxisForcing read_axis(Context& c, const toml::table& t, const std::string& path,
     check_keys(c, *term, p, "a harmonics term", term_keys);
     const auto b = number(c, *term, p, "beta", beta_allowed);
     const auto w = number(c, *term, p, "Omega", omega_allowed);
-    const auto f = number(c, *term, p, "phi", any_finite);
+    const auto f = angle(c, *term, p);
     if (!b) missing(c, *term, p + ".beta", beta_allowed);
     if (!w) missing(c, *term, p + ".Omega", omega_allowed);
     terms.push_back(Harmonic{*b, *w, f.value_or(0.0)});
@@ -732,24 +871,87 @@ closest_match(std::string_view word, const std::vector<std::string>& candidates,
   return best;
 }
 
-Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name) {
+// The overrides into the document, before its structure is read (scene_file.hpp, SceneOverride).
+void apply_overrides(Context& c, toml::table& doc, const SceneOverrides& overrides) {
+  const auto model_of = [](const toml::table& d) -> std::optional<std::string> {
+    if (const auto* n = d.at_path("run.model").node(); n && n->is_string())
+      return n->as_string()->get();
+    return std::nullopt;
+  };
+  const std::optional<std::string> file_model = model_of(doc);
+  bool method_overridden = false;
+  for (const SceneOverride& o : overrides) method_overridden |= o.key == "run.method";
+  for (const SceneOverride& o : overrides) {
+    const std::string printed = std::visit(
+        [](const auto& v) -> std::string {
+          using V = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<V, std::string>)
+            return in_quotes(v);
+          else if constexpr (std::is_same_v<V, bool>)
+            return v ? "true" : "false";
+          else if constexpr (std::is_same_v<V, long long>)
+            return std::to_string(v);
+          else
+            return number_text(v);
+        },
+        o.value);
+    c.origin[o.key] = {o.origin, o.typed.empty() ? printed : o.typed, " = " + printed};
+    toml::table* t = &doc;
+    std::string path;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = o.key.find('.', start)) != std::string::npos; start = dot + 1) {
+      const std::string seg = o.key.substr(start, dot - start);
+      path = path.empty() ? seg : path + "." + seg;
+      toml::node* n = t->get(seg);
+      if (!n) n = &t->insert_or_assign(seg, toml::table{}).first->second;
+      if (!n->is_table()) {
+        c.note(path, n->source());
+        c.fail(path,
+               " = " + value_text(*n) + ": is not a table, so " + printable(o.origin, 80) +
+                   " cannot set " + printable(o.key, 200),
+               "a table");
+      }
+      t = n->as_table();
+    }
+    const std::string last = o.key.substr(start);
+    std::visit([&](const auto& v) { t->insert_or_assign(last, v); }, o.value);
+    if (o.key == "run.model" && !method_overridden && model_of(doc) != file_model)
+      if (toml::table* run = doc.get_as<toml::table>("run")) run->erase("method");
+  }
+}
+
+Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name,
+                  const SceneOverrides& overrides) {
   Context c;
   c.file = name.string();
-  if (const auto u = unsafe_for_tomlplusplus(toml_text))
-    throw SceneError(c.file, "(syntax)",
-                     c.label() + ":" + std::to_string(u->where.line) + ":" +
-                         std::to_string(u->where.column) + ": (syntax): " + u->why,
-                     "a TOML 1.0 document");
+  if (toml_text.size() > scene_max_file_bytes)
+    throw SceneError(c.file, "(file)",
+                     c.label() + ": (file): larger than " +
+                         std::to_string(scene_max_file_bytes >> 10) +
+                         " KiB; a scene file is a few hundred bytes of TOML",
+                     "a TOML file of at most 1 MiB");
+  const auto syntax = [&](const detail::TomlPlace& at, const std::string& why) {
+    return SceneError(c.file, "(syntax)",
+                      c.label() + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                          ": (syntax): " + why,
+                      "a TOML 1.0 document");
+  };
+  // The lexer first (toml_guard.cpp): toml++ never sees what it cannot take safely, nor more
+  // than the lexer has read as TOML.
+  const detail::TomlScan scan = detail::scan_toml(toml_text, scene_max_depth);
+  if (scan.refusal) throw syntax(scan.refusal_at, *scan.refusal);
   toml::table doc;
   try {
-    doc = toml::parse(toml_text, c.file);
+    doc = toml::parse(toml_text.substr(0, scan.parse_length), c.file);
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
-    throw SceneError(c.file, "(syntax)",
-                     c.label() + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
-                         ": (syntax): not valid TOML: " + printable(e.description(), 300),
-                     "a TOML 1.0 document");
+    throw syntax({b.line, b.column}, "not valid TOML: " + printable(e.description(), 300));
   }
+  // toml++ accepted what the lexer does not take for TOML (up to that line): refuse it.
+  if (scan.anomaly) throw syntax(scan.anomaly_at, *scan.anomaly);
+
+  apply_overrides(c, doc, overrides);
+  c.model_defaulted = !doc.at_path("run.model");
 
   Scene s;
   s.source = name;
@@ -783,7 +985,7 @@ Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name)
   return s;
 }
 
-Scene read_scene(const std::filesystem::path& file) {
+Scene read_scene(const std::filesystem::path& file, const SceneOverrides& overrides) {
   const std::string name = file.string();
   const auto fail = [&](const std::string& why) -> Scene {
     throw SceneError(name, "(file)",
@@ -804,7 +1006,7 @@ Scene read_scene(const std::filesystem::path& file) {
                   " KiB; a scene file is a few hundred bytes of TOML");
   }
   if (in.bad()) return fail(std::strerror(errno));
-  return parse_scene(text, file);
+  return parse_scene(text, file, overrides);
 }
 
 void validate_scene(const Scene& scene) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "coulomb2d/scene_file.hpp"
 
@@ -118,7 +119,7 @@ TEST(ParseScene, Defaults) {
   EXPECT_TRUE(s.forcing.x.harmonics().empty());
   EXPECT_EQ(s.start, (c2::State{0, 0, 0, 0}));
   EXPECT_EQ(s.run.model, d.model);
-  EXPECT_EQ(s.run.model, c2::Model::xia);
+  EXPECT_EQ(s.run.model, c2::Model::exact) << "the exact law unless the scene names a model";
   EXPECT_EQ(s.run.method, c2::Method::automatic);
   EXPECT_EQ(s.run.alpha, 1000.0);
   EXPECT_EQ(s.run.stick_resultant, c2::StickResultant::consistent);
@@ -327,11 +328,13 @@ TEST(ParseScene, RunLengthLimit) {
 }
 
 TEST(ParseScene, DtAtMostTheRunForFixedStepMethods) {
-  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmethod = \"rk4\"\nduration = 1\ndt = 2\n"),
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmodel = \"xia\"\nmethod = \"rk4\"\nduration = "
+                      "1\ndt = 2\n"),
             "run.dt");
   EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmodel = \"moreau\"\nduration = 1\ndt = 2\n"),
             "run.dt");
-  // dopri5 does not use dt.
+  // dopri5 and the event solver do not use dt.
+  EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nmodel = \"xia\"\nduration = 1\ndt = 2\n"), "");
   EXPECT_EQ(error_key("[system]\nmu_k = 0\n[run]\nduration = 1\ndt = 2\n"), "");
 }
 
@@ -492,4 +495,140 @@ TEST(ParseScene, KeysThatCannotBeBareAreQuoted) {
   EXPECT_EQ(error_key("'' = 0.5\n"), "\"\"");
   EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"mu k\" = 1\n"), "system.\"mu k\"");
   EXPECT_EQ(error_key("[system]\nmu_k = 0\n\"mu.k\" = 1\n"), "system.\"mu.k\"");
+}
+
+// Found by fuzzing (the quote guard assumed every '"' opens a string): a quote right after a value
+// is part of the bare value as toml++ looks ahead for the value's end, so non-ASCII after it is
+// outside any string, and is refused before toml++ sees it.
+TEST(ParseScene, QuoteAfterAValueOpensNoString) {
+  for (const std::string& text : std::vector<std::string>{
+           "u=0\"\xC3\xBC", "[system]\nmu_k = 0.4\"\xC3\xBC\"\n", "a = [1, 2\"\xC3\xBC\"]\n",
+           "a = {b = 1\"\xC3\xBC\"}\n", "a = tru\"\xC3\xBC\n", "a = 1979-05-27\"\xC3\xBC\"\n"}) {
+    const std::string what = error_text(text);
+    EXPECT_EQ(error_key(text), "(syntax)") << text;
+    EXPECT_NE(what.find("a non-ASCII character outside a string or comment"), std::string::npos)
+        << what;
+  }
+  EXPECT_EQ(error_text("u=0\"\xC3\xBC").rfind("test.toml:1:5: (syntax)", 0), 0u);
+  // Not TOML, but ASCII to the line's end: toml++ reports it, and sees nothing after that line.
+  const std::string ascii = error_text("[system]\nmu_k = 0.4 \"x\"\n\xC3\xBC\n");
+  EXPECT_EQ(ascii.rfind("test.toml:2:", 0), 0u) << ascii;
+  EXPECT_NE(ascii.find("not valid TOML"), std::string::npos) << ascii;
+  // Non-ASCII later on the line of a syntax error: refused by the lexer at the error.
+  const std::string later = error_text("[system]\nmu_k = 0.4 x # \xC3\xBC\n");
+  EXPECT_EQ(later.rfind("test.toml:2:12: (syntax): not valid TOML: expected the end of the line "
+                        "after a value, saw 'x'",
+                        0),
+            0u)
+      << later;
+}
+
+// The lexer reads TOML as TOML: valid text with non-ASCII in every place where TOML allows it
+// reaches the scene rules (the errors below are the reader's, not syntax errors).
+TEST(ParseScene, TheLexerAcceptsValidToml) {
+  const std::string ok = "\xEF\xBB\xBF# \xC3\xBC\r\n"
+                         "title = '''\n\xC3\xBC ''quoted'' '''  # \xC3\xBC\r\n"
+                         "[ system ]   # \xC3\xA9\n"
+                         "\"mu_k\" = 0.4\n"
+                         "system2 = 1\n";
+  EXPECT_EQ(error_key(ok), "system.system2");
+  // Arrays over several lines with comments, inline tables, quoted keys with dots in them, a
+  // dotted key with blanks around the dots, a date-time with a space, multi-line strings with
+  // quotes and escapes before their end.
+  EXPECT_EQ(error_key("[system]\nmu_k = 0.1\n[forcing . \"x\"]\nharmonics = [ # \xC3\xBC\n"
+                      "  { beta = 0.4, \"Omega\" = 0.3 }, # \xC3\xA9\n"
+                      "  {beta=1,Omega=2,phi=3},\n]\n"),
+            "");
+  EXPECT_EQ(error_key("title = 1979-05-27 07:32:00Z # \xC3\xBC\n"), "title");
+  EXPECT_EQ(error_key("title = \"\"\"\xC3\xBC \"\" \\\"\"\"\"\"\n[system]\nmu_k = 0\n"), "");
+  EXPECT_EQ(error_key("title = \"\xC3\xBC \\\" # [ {\"\n[system]\nmu_k = 0\n\"a.b\" = 1\n"),
+            "system.\"a.b\"");
+  EXPECT_EQ(error_key("[[system]]\nmu_k = 0\n"), "system");
+}
+
+// Found by a hostile user: a key dotted 4 000 - 400 000 levels deep overflowed toml++'s stack
+// (it recurses once per level). Depth (key segments plus array levels) is bounded before parsing.
+TEST(ParseScene, DeepNestingIsRefusedBeforeParsing) {
+  const auto dotted = [](int n) {
+    std::string k = "a";
+    for (int i = 1; i < n; ++i) k += ".a";
+    return k;
+  };
+  const std::string deep = "nested deeper than 16 levels";
+  for (const std::string& text : std::vector<std::string>{
+           dotted(17) + " = 1\n", dotted(400'000) + " = 1\n", "[" + dotted(17) + "]\n",
+           "[[" + dotted(16) + "]]\n", "[" + dotted(10) + "]\n" + dotted(7) + " = 1\n",
+           "a = " + std::string(16, '[') + std::string(16, ']') + "\n",
+           "a = [{b = [{c = [{d = [{e = [{f = [{g = [{h = [{i = 1}]}]}]}]}]}]}]}]\n"}) {
+    EXPECT_EQ(error_key(text), "(syntax)") << text.substr(0, 60);
+    EXPECT_NE(error_text(text).find(deep), std::string::npos) << error_text(text);
+  }
+  // Refused at the first segment too deep.
+  EXPECT_EQ(error_text(dotted(400'000) + " = 1\n").rfind("test.toml:1:33: (syntax)", 0), 0u);
+  // 16 levels are not too deep (and then an unknown key).
+  EXPECT_EQ(error_key(dotted(16) + " = 1\n"), "a");
+  EXPECT_EQ(error_key("a = " + std::string(15, '[') + std::string(15, ']') + "\n"), "a");
+}
+
+TEST(ParseScene, RefusesHugeTextUnparsed) {
+  const std::string text = "[system]\nmu_k = 0.1\n" + std::string(c2::scene_max_file_bytes, '#');
+  EXPECT_EQ(error_key(text), "(file)");
+  EXPECT_NE(error_text(text).find("larger than 1024 KiB"), std::string::npos);
+}
+
+// One file with t,Fx,Fy drives both axes (the column by name or number); extend lets a run outlast
+// the samples, and without it the message gives both spans.
+TEST(ReadScene, OneSeriesFileForBothAxesAndExtend) {
+  const std::string csv = std::string(COULOMB2D_TEST_DATA) + "/scene/data/three_columns.csv";
+  const std::string axes = "[system]\nmu_k = 0.1\n[forcing.x]\nseries = \"" + csv +
+                           "\"\ncolumn = \"Fx\"\n[forcing.y]\nseries = \"" + csv +
+                           "\"\ncolumn = 3\ninterpolation = \"cubic\"\n";
+  const c2::Scene s = parse(axes + "[run]\nduration = 20.0\n");
+  EXPECT_EQ(s.forcing.x.series()->values(), (std::vector<double>{0.1, 0.3, 0.5}));
+  EXPECT_EQ(s.forcing.y.series()->values(), (std::vector<double>{0.2, 0.4, 0.6}));
+  EXPECT_EQ(s.forcing.y.series()->interpolation(), c2::Series::Interpolation::cubic);
+  EXPECT_EQ(s.forcing.x.series()->extension(), c2::Series::Extension::none);
+  const std::string longer = axes + "[run]\nduration = 50.0\n";
+  EXPECT_EQ(error_key(longer), "run.duration");
+  EXPECT_NE(error_text(longer).find("the run lasts 50 time units (t = 0 ... 50), longer than the "
+                                    "series of forcing.x (t = 0 ... 20)"),
+            std::string::npos)
+      << error_text(longer);
+  std::string both = longer;
+  both.insert(both.find("[forcing.y]"), "extend = \"hold\"\n");
+  EXPECT_EQ(error_key(both), "run.duration") << "forcing.y still ends at t = 20";
+  both.insert(both.find("[run]"), "extend = \"periodic\"\n");
+  const c2::Scene e = parse(both);
+  EXPECT_EQ(e.forcing.x.series()->extension(), c2::Series::Extension::hold);
+  EXPECT_EQ(e.forcing.y.series()->extension(), c2::Series::Extension::periodic);
+  EXPECT_EQ(e.forcing.x.value(45.0), 0.5);
+  EXPECT_EQ(e.forcing.y.value(45.0), e.forcing.y.value(5.0));
+}
+
+// The default model is exact: a method of Xia's model in a scene without run.model says so.
+TEST(ParseScene, AMethodWithoutAModelNamesTheDefault) {
+  const std::string text = "[system]\nmu_k = 0.1\n[run]\nmethod = \"dopri5\"\n";
+  EXPECT_EQ(error_key(text), "run.method");
+  EXPECT_NE(error_text(text).find("does not fit model \"exact\" (the default: the scene names no "
+                                  "run.model; give run.model = \"xia\" for Xia's model)"),
+            std::string::npos)
+      << error_text(text);
+  EXPECT_EQ(error_key("[system]\nmu_k = 0.1\n[run]\nmodel = \"xia\"\nmethod = \"dopri5\"\n"), "");
+}
+
+// Found by fuzzing the lexer: after a date, a space and a digit, toml++ takes one more character
+// whatever it is ('#', a line end) and looks on to the next terminator, so a non-ASCII character
+// there reached its unreachable code. A valid date-time with a comment still reads.
+TEST(ParseScene, DateSpaceDigitLooksAheadAsTomlppDoes) {
+  for (const std::string& text :
+       std::vector<std::string>{"b=1979-24-27 9#\xEF\xBB\xBD", "b=19_79-24-27 9#\xC3\xBC",
+                                "b=1979-05-27 0\n\xC3\xBC = 1\n", "b=[1979-05-27 0#\xC3\xBC]",
+                                "b={c=1979-05-27 0,\xC3\xBC}"}) {
+    EXPECT_EQ(error_key(text), "(syntax)") << text;
+    EXPECT_NE(error_text(text).find("a non-ASCII character outside a string or comment"),
+              std::string::npos)
+        << error_text(text);
+  }
+  EXPECT_EQ(error_key("title = 1979-05-27 07:32:00 # \xC3\xBC\n"), "title"); // a date-time
+  EXPECT_EQ(error_key("title = 1979-05-27 # 1 \xC3\xBC\n"), "title");        // a date
 }

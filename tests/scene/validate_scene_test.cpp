@@ -25,7 +25,7 @@ std::string error_key(const c2::Scene& s) {
 
 c2::Scene fig6() {
   c2::Scene s;
-  s.system = {1.0, 1.0, 0.4, 0.4};
+  s.system = c2::System{.xi_x = 1.0, .xi_y = 1.0, .mu_k = 0.4, .mu_s = 0.4};
   s.forcing.x = c2::AxisForcing::harmonic(0.5, 0.2, 0.0);
   s.forcing.y = c2::AxisForcing::harmonic(0.5, 0.2, std::numbers::pi / 4);
   return s;
@@ -78,7 +78,12 @@ TEST(ValidateScene, ValueRulesNameTheTomlKey) {
          s.run.method = c2::Method::rk4;
        },
        "run.method"},
-      {[](c2::Scene& s) { s.run.method = c2::Method::event; }, "run.method"},
+      {[](c2::Scene& s) { s.run.method = c2::Method::dopri5; }, "run.method"}, // model exact
+      {[](c2::Scene& s) {
+         s.run.model = c2::Model::xia;
+         s.run.method = c2::Method::event;
+       },
+       "run.method"},
       {[](c2::Scene& s) { s.forcing.y = c2::AxisForcing::harmonic(0.5, 0.2 * std::sqrt(2.0), 0); },
        "run.period"},
   };
@@ -210,8 +215,8 @@ TEST(DidYouMean, InMessages) {
   EXPECT_NE(far.find("[system] allows: xi, xi_x, xi_y, mu_s, mu_k"), std::string::npos);
 }
 
-// Time series are built in code only for now (the scene key `series` is refused): a series scene
-// needs run.period or run.duration, and its run must not outlast the series.
+// A series built in code obeys the file's rules: it needs run.period or run.duration, it must
+// cover the run (start at t <= 0, end after the run) unless it is extended.
 TEST(ValidateScene, TimeSeriesForcing) {
   c2::Scene s = fig6();
   auto series = std::make_shared<const c2::Series>(std::vector<double>{0.0, 50.0, 100.0},
@@ -229,4 +234,31 @@ TEST(ValidateScene, TimeSeriesForcing) {
   EXPECT_EQ(error_key(s), "");
   s.run.periods = 11;
   EXPECT_EQ(error_key(s), "run.periods");
+  s.run.periods = 10;
+  s.forcing.y =
+      c2::AxisForcing({}, std::make_shared<const c2::Series>(std::vector<double>{1.0, 100.0},
+                                                             std::vector<double>{0.0, 1.0},
+                                                             c2::Series::Interpolation::linear));
+  EXPECT_EQ(error_key(s), "forcing.y.series"); // starts after t = 0
+  s.forcing.y =
+      c2::AxisForcing({}, std::make_shared<const c2::Series>(
+                              std::vector<double>{1.0, 100.0}, std::vector<double>{0.0, 1.0},
+                              c2::Series::Interpolation::linear, c2::Series::Extension::hold));
+  s.run.periods = 1000;
+  EXPECT_EQ(error_key(s), "");
+}
+
+// ---- one default everywhere, one set of rules ----
+
+// A System written in code has the scene file's default: mu_s = mu_k.
+TEST(SceneDefaults, StaticFrictionDefaultsToKinetic) {
+  const c2::System sys{.xi_x = 1.0, .xi_y = 1.0, .mu_k = 0.3};
+  EXPECT_EQ(sys.mu_s, 0.3);
+  const c2::System both{.mu_k = 0.3, .mu_s = 0.5};
+  EXPECT_EQ(both.mu_s, 0.5);
+  EXPECT_EQ(c2::System{}.mu_s, 0.0);
+  EXPECT_EQ(c2::RunSettings{}.model, c2::Model::exact);
+  const c2::Scene file = c2::parse_scene("[system]\nmu_k = 0.3\n", "d.toml");
+  EXPECT_EQ(file.system.mu_s, sys.mu_s);
+  EXPECT_EQ(file.run.model, c2::RunSettings{}.model);
 }
