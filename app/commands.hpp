@@ -8,5 +8,6 @@ namespace coulomb2d::app {
 void add_run_command(CLI::App& app, int& exit_code);
 void add_reference_command(CLI::App& app, int& exit_code);
 void add_reproduce_command(CLI::App& app, int& exit_code);
+void add_sweep_command(CLI::App& app, int& exit_code);
 
 } // namespace coulomb2d::app

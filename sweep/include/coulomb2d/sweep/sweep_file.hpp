@@ -1,0 +1,76 @@
+#pragma once
+// A sweep file (docs/sweeps.md): a base scene and axes of scene keys, read from TOML.
+// Errors are coulomb2d::SceneError (the file, the key, what is allowed), like a scene file's.
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "coulomb2d/scene.hpp"
+
+namespace coulomb2d::sweep {
+
+/// What each point computes.
+enum class What {
+  run,   ///< a full run: the summary fields of `coulomb2d run --json`
+  orbit, ///< a periodic orbit (needs coulomb2d::orbits; refused while it is not built)
+};
+
+/// One axis: scene keys moved together through one list of values.
+struct Axis {
+  std::vector<std::string> keys; ///< e.g. {"forcing.x.Omega", "forcing.y.Omega"}
+  std::vector<double> values;    ///< in sweep order
+  std::string scale;             ///< "lin" | "log" (from/to/count) or "list" (values = [...])
+};
+
+/// The regime map settings of an optional [map] table (`coulomb2d map`, regime_map.hpp).
+struct MapSettings {
+  /// Relative bracket width at which the bisection of a cell edge stops: the edge's parameter
+  /// is known to `refine` times the axis span (0: no refinement).
+  double refine = 1e-9;
+  /// Summary fields drawn as heatmaps, besides the regime.
+  std::vector<std::string> fields{"stops_per_period", "stick_fraction", "max_abs_x"};
+  /// Cell edges whose regimes differ, refined at most (0: all of them).
+  std::size_t max_edges = 0;
+};
+
+struct Sweep {
+  std::filesystem::path file; ///< the sweep file (messages, default output name)
+  std::string title;
+  What what = What::run;
+  /// The base scene as TOML text, and the name its points are parsed under (the base scene's
+  /// file, or the sweep file for an inline [scene] table), so that relative series paths
+  /// resolve as in the base scene.
+  std::string base_text;
+  std::filesystem::path base_name;
+  Scene base; ///< the base scene as read (validated)
+  std::vector<Axis> axes;
+  std::optional<MapSettings> map;
+
+  /// The number of points: the product of the axis lengths.
+  std::size_t size() const;
+  /// The position of point `index` on each axis. Grid order is row-major: the last axis varies
+  /// fastest (nested loops in file order).
+  std::vector<std::size_t> position(std::size_t index) const;
+  /// The axis values of point `index`.
+  std::vector<double> values(std::size_t index) const;
+};
+
+/// The largest sweep: more points than this is refused (a typo such as count = 1e9).
+inline constexpr std::size_t sweep_max_points = 100'000'000;
+/// Sweep files larger than this are refused unread.
+inline constexpr std::size_t sweep_max_file_bytes = 1u << 20;
+
+/// Reads a sweep file; `scene = "..."` is relative to it. Throws SceneError.
+Sweep read_sweep(const std::filesystem::path& file);
+/// The same from TOML text; `name` stands for the file in messages and resolves relative paths.
+Sweep parse_sweep(std::string_view toml_text, const std::filesystem::path& name);
+
+/// The keys an axis may name: the numeric scalar keys of a scene file (docs/scene-files.md), with
+/// `harmonics[N]` terms, plus `forcing.phase_difference` (phi_y - phi_x: sets forcing.y.phi to
+/// forcing.x.phi + value).
+const std::vector<std::string>& sweepable_keys();
+
+} // namespace coulomb2d::sweep

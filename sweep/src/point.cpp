@@ -1,0 +1,70 @@
+// One sweep point: scene from the base table and the axis values, run, summary (point.hpp).
+#include "coulomb2d/sweep/point.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <exception>
+#include <sstream>
+
+#include "coulomb2d/output.hpp"
+#include "coulomb2d/scene_file.hpp"
+#include "coulomb2d/solve.hpp"
+#include "scene_keys.hpp"
+
+namespace coulomb2d::sweep {
+
+Scene point_scene(const Sweep& s, const std::vector<double>& axis_values) {
+  // The base scene parsed and written back by toml++ keeps every double bit for bit (toml++
+  // writes 17 significant digits; checked in tests/sweep/point_test.cpp).
+  toml::table t = toml::parse(s.base_text, s.base_name.string());
+  std::vector<std::vector<std::string>> keys;
+  for (const Axis& a : s.axes) keys.push_back(a.keys);
+  detail::apply_point(t, keys, axis_values);
+  std::ostringstream text;
+  text << t;
+  return parse_scene(text.str(), s.base_name);
+}
+
+PointResult run_point(const Scene& scene) {
+  PointResult r;
+  try {
+    // As `coulomb2d run` without --out: only the last two periods are recorded (the analysis
+    // needs one and the periodic residual the one before).
+    SolveOptions options;
+    const double T = statistics_period(scene).value_or(run_duration(scene));
+    options.record_from = std::max(0.0, run_duration(scene) - 2.0 * T);
+    const Solution sol = solve(scene, options);
+    r.status = std::string(to_string(sol.status));
+    r.message = sol.message;
+    r.summary = summary_json(scene, sol, analyse(scene, sol), false);
+  } catch (const SceneError& e) {
+    r.status = "invalid";
+    r.message = e.what();
+  } catch (const std::exception& e) {
+    r.status = "error";
+    r.message = e.what();
+  }
+  return r;
+}
+
+PointResult evaluate(const Sweep& s, const std::vector<double>& axis_values) {
+  Scene scene;
+  try {
+    scene = point_scene(s, axis_values);
+  } catch (const SceneError& e) {
+    // The point's own keys are in the row: the message from the key on, without the file and a
+    // line of the re-written table.
+    const std::string w = e.what();
+    const std::size_t at = w.find(": " + e.key());
+    return PointResult{"invalid", at == std::string::npos ? w : w.substr(at + 2), std::nullopt};
+  }
+  return run_point(scene);
+}
+
+Row evaluate_row(const Sweep& s, std::size_t index) {
+  const PointResult r = evaluate(s, s.values(index));
+  return make_row(s, index, r.status, r.message, r.summary ? &*r.summary : nullptr);
+}
+
+} // namespace coulomb2d::sweep
