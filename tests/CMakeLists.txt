@@ -27,6 +27,7 @@ coulomb2d_test_folder(extremes coulomb2d::reference)
 coulomb2d_test_folder(forcing)
 coulomb2d_test_folder(agreement coulomb2d::reference)
 coulomb2d_test_folder(outputs coulomb2d::outputs)
+coulomb2d_test_folder(sweep coulomb2d::sweep)
 
 add_subdirectory(stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)

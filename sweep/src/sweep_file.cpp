@@ -405,6 +405,7 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
     for (const std::string& k : s.axes.back().keys) all_keys.push_back(k);
   }
   const toml::table base_table = toml::parse(s.base_text, s.base_name.string());
+  std::vector<std::string> seen;
   for (std::size_t a = 0; a < s.axes.size(); ++a) {
     const toml::table& at = *axes->get_as<toml::table>(a);
     const toml::node* kn = at.get("key") ? at.get("key") : at.get("keys");
@@ -424,10 +425,11 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
                    ", forcing.x.harmonics[N].beta/Omega/phi and the same for y)",
                "a sweepable scene key");
       }
-      if (std::count(all_keys.begin(), all_keys.end(), k) > 1)
+      if (std::find(seen.begin(), seen.end(), k) != seen.end())
         c.fail(r, where, " = \"" + k + "\": swept twice; a key belongs to one axis, once");
       if (const auto why = detail::structure_problem(base_table, k, all_keys))
         c.fail(r, where, " = \"" + k + "\": " + *why);
+      seen.push_back(k);
     }
   }
   std::size_t points = 1;
