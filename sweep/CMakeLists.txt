@@ -11,3 +11,6 @@ target_link_libraries(coulomb2d_sweep
   PRIVATE coulomb2d_warnings tomlplusplus::tomlplusplus)
 coulomb2d_install_library(coulomb2d_sweep NAME sweep HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include
                           DEPENDENCIES Threads)
+if(COULOMB2D_BUILD_APP) # coulomb2d-mpi needs CLI11 and, optionally found, MPI
+  add_subdirectory(mpi)
+endif()
