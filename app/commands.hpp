@@ -9,5 +9,6 @@ void add_run_command(CLI::App& app, int& exit_code);
 void add_reference_command(CLI::App& app, int& exit_code);
 void add_reproduce_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
+void add_map_command(CLI::App& app, int& exit_code);
 
 } // namespace coulomb2d::app

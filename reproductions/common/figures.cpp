@@ -18,11 +18,14 @@ FigureEntry find_figure(std::string_view name) {
   if (name == "fig8") return reproduce_fig8;
   if (name == "denhartog") return reproduce_denhartog;
   if (name == "beyond_timeseries") return reproduce_beyond_timeseries;
+  if (name == "map_denhartog") return reproduce_map_denhartog;
+  if (name == "map_elliptic") return reproduce_map_elliptic;
   return nullptr;
 }
 
 const char* figure_names() {
-  return "fig3 | fig4 | fig5 | fig6 | fig7 | fig8 | denhartog | beyond_timeseries";
+  return "fig3 | fig4 | fig5 | fig6 | fig7 | fig8 | denhartog | beyond_timeseries | "
+         "map_denhartog | map_elliptic";
 }
 
 int figure_main(std::string_view figure, int argc, char** argv, const char* default_out) {

@@ -15,6 +15,8 @@ int reproduce_fig7(const ReproOptions&);
 int reproduce_fig8(const ReproOptions&);
 int reproduce_denhartog(const ReproOptions&);
 int reproduce_beyond_timeseries(const ReproOptions&); ///< issue 9: not a figure of the paper
+int reproduce_map_denhartog(const ReproOptions&);     ///< issue 16: Den Hartog's regime map
+int reproduce_map_elliptic(const ReproOptions&);      ///< issue 16: elliptic forcing map
 
 using FigureEntry = int (*)(const ReproOptions&);
 /// The entry point of a figure by name ("fig3" ... "fig8", "denhartog", "beyond_timeseries");

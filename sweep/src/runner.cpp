@@ -38,18 +38,16 @@ unsigned default_threads() {
   return n == 0 ? 1 : n;
 }
 
-void run_points(const std::vector<std::size_t>& todo, unsigned threads,
-                const std::function<Row(std::size_t)>& compute,
-                const std::function<void(const Row&)>& sink) {
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& body) {
   if (threads == 0) threads = default_threads();
-  if (threads > todo.size()) threads = static_cast<unsigned>(std::max<std::size_t>(1, todo.size()));
+  if (threads > n) threads = static_cast<unsigned>(std::max<std::size_t>(1, n));
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto work = [&] {
     try {
-      for (std::size_t k; !stop && (k = next++) < todo.size();) sink(compute(todo[k]));
+      for (std::size_t k; !stop && (k = next++) < n;) body(k);
     } catch (...) {
       stop = true;
       std::lock_guard lock(failure_mutex);
@@ -61,6 +59,12 @@ void run_points(const std::vector<std::size_t>& todo, unsigned threads,
   work(); // this thread is one of the workers
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+}
+
+void run_points(const std::vector<std::size_t>& todo, unsigned threads,
+                const std::function<Row(std::size_t)>& compute,
+                const std::function<void(const Row&)>& sink) {
+  parallel_for(todo.size(), threads, [&](std::size_t k) { sink(compute(todo[k])); });
 }
 
 } // namespace coulomb2d::sweep

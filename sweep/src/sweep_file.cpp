@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "coulomb2d/scene_file.hpp"
+#include "coulomb2d/sweep/rows.hpp"
 #include "scene_keys.hpp"
 #include "toml_guard.hpp"
 
@@ -286,7 +287,15 @@ MapSettings read_map(const Context& c, const toml::table& t) {
       if (!el.as_string())
         c.fail(el.source(), "map.fields[" + std::to_string(i) + "]",
                ": wrong type (" + type_name(el) + "); must be a summary field name");
-      m.fields.push_back(el.as_string()->get());
+      const std::string& name = el.as_string()->get();
+      const auto& known = summary_fields();
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        std::string rest = " = \"" + printable(name) + "\": not a summary field";
+        if (const auto near = closest_match(name, known)) rest += "; did you mean '" + *near + "'?";
+        c.fail(el.source(), "map.fields[" + std::to_string(i) + "]",
+               rest + " (allowed: " + join(known) + ")", join(known));
+      }
+      m.fields.push_back(name);
     }
   }
   return m;

@@ -25,6 +25,10 @@ Shard parse_shard(const std::string&);
 /// All cores: std::thread::hardware_concurrency(), at least 1.
 unsigned default_threads();
 
+/// Calls `body(k)` for k = 0 ... n-1 on `threads` threads (0: all cores), each k once, in any
+/// order. An exception stops the queue and is rethrown after the threads have joined.
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& body);
+
 /// Computes `compute(i)` for every i of `todo` on `threads` threads (0: all cores) and passes
 /// each row to `sink` (called from the worker threads; it must be thread-safe). An exception in
 /// compute or sink stops the queue and is rethrown here after the threads have joined.
