@@ -72,7 +72,8 @@ int run(const SweepArgs& a) {
   }
   std::cout << a.file << ": " << r.points << " points";
   if (job.shard.n > 1) std::cout << " (shard " << job.shard.i << "/" << job.shard.n << ")";
-  std::cout << ", " << r.resumed << " already done, " << r.computed << " computed\n";
+  std::cout << ", " << r.resumed << " already done, " << r.computed << " computed in " << r.seconds
+            << " s on " << (job.threads ? job.threads : sweep::default_threads()) << " threads\n";
   for (const auto& [status, n] : r.statuses) {
     std::cout << "  " << status << ": " << n;
     if (status != "finished") std::cout << " (first: " << r.first_message[status] << ")";

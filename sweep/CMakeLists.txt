@@ -14,3 +14,6 @@ coulomb2d_install_library(coulomb2d_sweep NAME sweep HEADERS ${CMAKE_CURRENT_SOU
 if(COULOMB2D_BUILD_APP) # coulomb2d-mpi needs CLI11 and, optionally found, MPI
   add_subdirectory(mpi)
 endif()
+if(COULOMB2D_BUILD_BENCHMARKS)
+  add_subdirectory(bench) # sweep_bench (Google Benchmark)
+endif()

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -82,6 +83,7 @@ int run(const Args& a, int rank, int size) {
     return 0;
   }
   try {
+    const auto t0 = std::chrono::steady_clock::now();
     const std::vector<std::size_t> todo = out->todo();
     const std::size_t points = job.shard.end(s.size()) - job.shard.begin(s.size());
     sweep::Progress progress(points, points - todo.size(),
@@ -95,8 +97,9 @@ int run(const Args& a, int rank, int size) {
     r.computed = todo.size();
     r.paths = out->paths();
     sweep::count_statuses(r.paths.jsonl, r);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << a.file << ": " << r.points << " points on " << size << " ranks, " << r.resumed
-              << " already done, " << r.computed << " computed\n";
+              << " already done, " << r.computed << " computed in " << r.seconds << " s\n";
     for (const auto& [status, n] : r.statuses) {
       std::cout << "  " << status << ": " << n;
       if (status != "finished") std::cout << " (first: " << r.first_message[status] << ")";

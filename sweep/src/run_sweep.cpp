@@ -1,6 +1,7 @@
 // A sweep on the threads of one machine (run_sweep.hpp).
 #include "coulomb2d/sweep/run_sweep.hpp"
 
+#include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,7 @@ void count_statuses(const std::filesystem::path& jsonl, SweepReport& r) {
 }
 
 SweepReport run_sweep(const Sweep& sweep, const SweepJob& job) {
+  const auto t0 = std::chrono::steady_clock::now();
   const std::size_t begin = job.shard.begin(sweep.size()), end = job.shard.end(sweep.size());
   SweepOutput out(sweep, job.stem, begin, end, job.mode);
   const std::vector<std::size_t> todo = out.todo();
@@ -43,6 +45,7 @@ SweepReport run_sweep(const Sweep& sweep, const SweepJob& job) {
   progress.finish();
   out.finish();
   count_statuses(report.paths.jsonl, report);
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }
 

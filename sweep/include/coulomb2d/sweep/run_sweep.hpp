@@ -23,6 +23,7 @@ struct SweepReport {
   std::size_t points = 0;   ///< points of the shard
   std::size_t resumed = 0;  ///< rows already in the output
   std::size_t computed = 0; ///< rows computed by this run
+  double seconds = 0.0;     ///< wall time of the computation (reading the output back included)
   /// Rows of the output per status, and the first message of each status.
   std::map<std::string, std::size_t> statuses;
   std::map<std::string, std::string> first_message;
