@@ -20,6 +20,8 @@ import tempfile
 import time
 
 FAILURES = []
+MERGE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "examples",
+                     "sweeps", "merge_shards.sh")
 
 
 def check(name, ok, detail=""):
@@ -169,6 +171,15 @@ def threads_shards_kill_resume(exe, d, mpi=None, mpirun=None):
         csv += part_csv if i == 0 else part_csv.split(b"\n", 1)[1]
         jsonl += read(os.path.join(d, f"ell.shard-{i}-of-5.jsonl"))
     check("5 shards (default names ell.shard-i-of-5) concatenated: the same bytes", (csv, jsonl) == want)
+    if not mpi:  # the documented merge script gives the same bytes, and refuses a missing shard
+        r = run(["sh", MERGE, "ell", "5", "merged"], d)
+        got = (read(os.path.join(d, "merged.csv")), read(os.path.join(d, "merged.jsonl")))
+        check("examples/sweeps/merge_shards.sh: the same bytes", r.returncode == 0 and got == want,
+              r.stdout + r.stderr)
+        os.remove(os.path.join(d, "ell.shard-3-of-5.jsonl"))
+        r = run(["sh", MERGE, "ell", "5", "merged2"], d)
+        check("merge_shards.sh refuses a missing shard (exit 2, names it)",
+              r.returncode == 2 and "ell.shard-3-of-5.jsonl: missing" in r.stderr, r.stderr)
     if mpi:
         for n in (1, 2):
             r = run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(n), mpi, "sweep",
@@ -227,6 +238,63 @@ def failing_points(exe, d):
           and rows[1]["message"].startswith("system.mu_s") and rows[1]["max_abs_x"] is None, str(rows))
 
 
+MAP_1D = """title = "a small 1-D map"
+scene = "base1d.toml"
+[[axis]]
+key = "forcing.x.Omega"
+values = [0.7, 1.0]
+[[axis]]
+keys = ["system.mu_k", "system.mu_s"]
+values = [0.3, 0.6, 0.9, 1.1]
+[map]
+refine = 1e-9
+fields = ["stick_fraction"]
+"""
+
+
+def map_command(exe, d):
+    write(d, "base1d.toml", BASE_1D.replace("periods = 8", "periods = 40"))
+    for name, text, key, part in [
+        ("three axes", MAP_1D + "[[axis]]\nkey = \"run.alpha\"\nvalues = [1]\n", "axis",
+         "exactly two [[axis]] tables"),
+        ("unknown field", MAP_1D.replace("\"stick_fraction\"", "\"stick_fractoin\""), "map.fields[0]",
+         "did you mean 'stick_fraction'?"),
+    ]:
+        before = set(os.listdir(d))
+        r = run([exe, "map", write(d, "badmap.toml", text), "--out", "badmap"], d)
+        check(f"map, {name}: exit code 2 naming the key", r.returncode == 2 and key in r.stderr
+              and part in r.stderr, f"{r.returncode}: {r.stderr}")
+        check(f"map, {name}: nothing written", set(os.listdir(d)) - before <= {"badmap.toml"},
+              str(set(os.listdir(d)) - before))
+    sweep = write(d, "map1d.toml", MAP_1D)
+    r = run([exe, "map", sweep, "--out", "m", "--threads", "2"], d)
+    check("map: exit code 0", r.returncode == 0, r.stdout + r.stderr)
+    files = sorted(os.listdir(os.path.join(d, "m")))
+    check("map: its files", files == sorted(["map.png", "map.svg", "map.gp", "map.dat", "grid.csv",
+                                             "grid.jsonl", "boundary.csv", "map.json"]), str(files))
+    rows = open(os.path.join(d, "m", "boundary.csv")).read().splitlines()
+    header = rows[0].split(",")
+    pts = [dict(zip(header, l.split(","))) for l in rows[1:]]
+    for Om in ("0.7", "1"):
+        ref = json.loads(run([exe, "reference", "boundary", "--Omega", Om, "--xi", "0.5", "--json"], d).stdout)
+        want = ref.get("mu_over_beta")
+        got = [float(p["system.mu_k"]) for p in pts if p["axis"] == "1" and p["forcing.x.Omega"] == Om
+               and p["regime_lo_name"] == "non-stop"]
+        check(f"map: the refined non-stop boundary at Omega {Om} is `reference boundary`'s to 1e-8",
+              len(got) == 1 and want is not None and abs(got[0] - want) <= 1e-8, f"{got} vs {want}")
+        got = [float(p["system.mu_k"]) for p in pts if p["axis"] == "1" and p["forcing.x.Omega"] == Om
+               and p["regime_hi_name"] == "rest"]
+        check(f"map: the refined rest boundary at Omega {Om} is mu/beta = 1 to 1e-8",
+              len(got) == 1 and abs(got[0] - 1) <= 1e-8, str(got))
+    r = run([exe, "map", sweep, "--out", "m"], d)
+    check("map: an existing folder without --overwrite: exit code 2", r.returncode == 2
+          and "exists; pass --overwrite" in r.stderr, r.stderr)
+    r = run([exe, "map", sweep, "--out", "m", "--overwrite", "--refine", "0"], d)
+    check("map --overwrite --refine 0: no boundary points", r.returncode == 0 and
+          len(open(os.path.join(d, "m", "boundary.csv")).read().splitlines()) == 1, r.stdout + r.stderr)
+    check("map: no staging folder left", not [f for f in os.listdir(d) if ".partial-" in f])
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("coulomb2d")
@@ -241,6 +309,7 @@ def main():
             bad_input(a.coulomb2d, d)
             rows_equal_run_json(a.coulomb2d, d)
             failing_points(a.coulomb2d, d)
+            map_command(a.coulomb2d, d)
             threads_shards_kill_resume(a.coulomb2d, d)
     finally:
         shutil.rmtree(d, ignore_errors=True)
