@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "commands.hpp"
+#include "coulomb2d/outputs/run_program.hpp"
+#include "coulomb2d/outputs/staged_folder.hpp"
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/sweep/map_output.hpp"
 #include "coulomb2d/sweep/regime_map.hpp"
@@ -46,42 +49,44 @@ int run(const MapArgs& a) {
                std::to_string(s.axes.size()));
   sweep::MapSettings settings = s.map.value_or(sweep::MapSettings{});
   if (a.refine) settings.refine = *a.refine;
-  const fs::path dir = fs::absolute(a.out.empty() ? fs::path(a.file).stem() : fs::path(a.out));
+  const fs::path dir = a.out.empty() ? fs::path(a.file).stem() : fs::path(a.out);
   std::error_code ec;
   if (fs::exists(dir, ec) && !a.overwrite)
     return bad("--out " + dir.string() + ": exists; pass --overwrite to replace it");
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    return bad("--out " + dir.string() + ": exists and is not a folder");
-  if (!fs::is_directory(dir.parent_path(), ec) || ::access(dir.parent_path().c_str(), W_OK) != 0)
-    return bad("--out " + dir.string() + ": the folder " + dir.parent_path().string() +
-               " does not exist or is not writable");
+  // Checked before any work, written into a staging folder beside DIR and swapped in whole.
+  std::unique_ptr<outputs::StagedFolder> out;
+  try {
+    out = std::make_unique<outputs::StagedFolder>(dir, outputs::FolderRules{"coulomb2d map", {}});
+  } catch (const outputs::OutputError& e) {
+    return bad("--out " + std::string(e.what()));
+  }
 
   const bool tty = !a.quiet && ::isatty(STDERR_FILENO) != 0;
   const sweep::RegimeMap m = sweep::compute_map(s, settings, a.threads.value_or(0), tty);
-  // Written into a staging folder beside DIR and renamed: never half a map.
-  const fs::path stage = dir.string() + ".partial-" + std::to_string(::getpid());
-  bool rendered = false;
-  std::string why;
   nlohmann::json summary;
+  outputs::ProgramResult plot;
   try {
-    fs::remove_all(stage);
-    summary = sweep::write_map(s, settings, m, stage, {}, rendered, why);
-    if (fs::exists(dir)) fs::remove_all(dir);
-    fs::rename(stage, dir);
+    summary = sweep::write_map(s, settings, m, out->path(), {});
+    const fs::path log = out->path() / "map.gnuplot.log";
+    plot = outputs::run_program({"gnuplot", "map.gp"}, out->path(), log);
+    if (plot.ok() && fs::file_size(log, ec) == 0) fs::remove(log, ec);
+    out->commit();
   } catch (const std::exception& e) {
-    fs::remove_all(stage, ec);
     std::cerr << "error: " << e.what() << '\n';
-    return 1;
+    return 3;
   }
+  const bool rendered = plot.ok();
   std::cout << a.file << ": " << m.grid.size() << " points, " << m.boundary.size()
             << " boundary points refined (" << m.refinement_runs << " runs), "
             << summary["unresolved_boundary_points"].get<std::size_t>()
             << " unresolved (a run failed inside the edge: boundary.csv says why)\n";
   for (const auto& [name, n] : summary["regimes"].items())
     std::cout << "  " << name << ": " << n.get<std::size_t>() << '\n';
-  std::cout << "  files: " << dir.string() << "/{map.png, map.svg, map.gp, map.dat, grid.csv, "
-            << "grid.jsonl, boundary.csv, map.json}\n";
-  if (!rendered) std::cerr << "error: " << why << '\n';
+  std::cout << "  files: " << out->destination().string()
+            << "/{map.png, map.svg, map.gp, map.dat, grid.csv, grid.jsonl, boundary.csv, "
+               "map.json}\n";
+  if (!rendered)
+    std::cerr << "error: gnuplot did not draw map.gp (" << plot.error << "; see map.gnuplot.log)\n";
   const bool failed = summary["regimes"].contains("failed");
   return rendered && !failed ? 0 : 1;
 }
@@ -101,7 +106,8 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", a->out, "Output folder (default: the sweep file's name)");
   cmd->add_flag("--overwrite", a->overwrite, "Replace an existing output folder");
   cmd->add_flag("--quiet", a->quiet, "No progress line");
-  cmd->footer("Exit codes: 0 done, 1 some points failed or gnuplot failed, 2 bad input.");
+  cmd->footer("Exit codes: 0 done, 1 some points failed or gnuplot failed, 2 bad input, 3 the "
+              "output could not be written.");
   cmd->callback([a, &exit_code] { exit_code = run(*a); });
 }
 

@@ -7,6 +7,8 @@
 #include <limits>
 #include <map>
 
+#include "coulomb2d/outputs/run_program.hpp"
+
 namespace coulomb2d::repro {
 
 MapRun run_map(Results& res, const std::string& name, const std::string& sweep_text,
@@ -19,21 +21,26 @@ MapRun run_map(Results& res, const std::string& name, const std::string& sweep_t
   const auto t0 = std::chrono::steady_clock::now();
   r.map = sweep::compute_map(r.sweep, r.settings);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  bool rendered = false;
-  std::string why;
   r.folder = name;
-  r.summary = sweep::write_map(r.sweep, r.settings, r.map, res.out() / name, extras, rendered, why);
+  fs::create_directories(res.out() / name);
+  r.summary = sweep::write_map(r.sweep, r.settings, r.map, res.out() / name, extras);
   r.summary["seconds"] = r.seconds;
-  if (rendered)
-    res.figure(name + "/map.png", name + "/map.svg", caption);
-  else
-    res.note(why);
+  const fs::path log = res.out() / name / "map.gnuplot.log";
+  const outputs::ProgramResult plot =
+      outputs::run_program({"gnuplot", "map.gp"}, res.out() / name, log);
+  std::error_code ec;
+  if (plot.ok() && fs::file_size(log, ec) == 0) fs::remove(log, ec);
+  // The figure is a check: a map that cannot be drawn fails (as render() does for the figures).
+  res.check_true(name + "_figure_drawn", plot.ok(), Kind::quantitative,
+                 plot.ok() ? "gnuplot drew " + name + "/map.gp"
+                           : "gnuplot did not draw " + name + "/map.gp: " + plot.error);
+  if (plot.ok()) res.figure(name + "/map.png", name + "/map.svg", caption);
+  const fs::path shown =
+      res.options().destination.empty() ? file : res.options().destination / (name + ".toml");
   res.note(name + ": " + std::to_string(r.map.grid.size()) + " points, " +
            std::to_string(r.map.boundary.size()) + " boundary points (" +
            std::to_string(r.map.refinement_runs) + " runs), " + fmt(r.seconds, 3) +
-           " s; rerun: "
-           "coulomb2d map " +
-           file.string());
+           " s; rerun: coulomb2d map " + shown.string());
   return r;
 }
 

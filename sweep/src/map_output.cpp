@@ -7,7 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "coulomb2d/sweep/gnuplot.hpp"
 #include "coulomb2d/sweep/rows.hpp"
 
 namespace coulomb2d::sweep {
@@ -76,9 +75,7 @@ std::string axis_label(const Axis& a) {
 } // namespace
 
 nlohmann::json write_map(const Sweep& s, const MapSettings& settings, const RegimeMap& m,
-                         const fs::path& folder, const MapExtras& extras, bool& rendered,
-                         std::string& why) {
-  fs::create_directories(folder);
+                         const fs::path& folder, const MapExtras& extras) {
   const std::size_t n1 = s.axes[1].values.size();
   // The grid's rows, as a sweep writes them.
   {
@@ -179,7 +176,6 @@ nlohmann::json write_map(const Sweep& s, const MapSettings& settings, const Regi
      << height << " enhanced font 'Sans,9' background '#ffffff'\nset output 'map.svg'\n"
      << body.str() << "unset multiplot\nset output\n";
   write_file(folder / "map.gp", gp.str());
-  rendered = run_gnuplot(folder, "map.gp", why);
 
   nlohmann::json j;
   j["sweep"] = s.file.string();
@@ -201,7 +197,7 @@ nlohmann::json write_map(const Sweep& s, const MapSettings& settings, const Regi
   j["unresolved_boundary_points"] = unresolved;
   j["refinement_runs"] = m.refinement_runs;
   j["refine"] = settings.refine;
-  j["figure"] = rendered ? nlohmann::json({"map.png", "map.svg"}) : nlohmann::json();
+  j["figure"] = {"map.png", "map.svg"};
   write_file(folder / "map.json", j.dump(2) + "\n");
   return j;
 }

@@ -270,8 +270,9 @@ def map_command(exe, d):
     r = run([exe, "map", sweep, "--out", "m", "--threads", "2"], d)
     check("map: exit code 0", r.returncode == 0, r.stdout + r.stderr)
     files = sorted(os.listdir(os.path.join(d, "m")))
-    check("map: its files", files == sorted(["map.png", "map.svg", "map.gp", "map.dat", "grid.csv",
-                                             "grid.jsonl", "boundary.csv", "map.json"]), str(files))
+    check("map: its files (and the manifest of an output folder)",
+          files == sorted(["map.png", "map.svg", "map.gp", "map.dat", "grid.csv", "grid.jsonl",
+                           "boundary.csv", "map.json", ".coulomb2d-output"]), str(files))
     rows = open(os.path.join(d, "m", "boundary.csv")).read().splitlines()
     header = rows[0].split(",")
     pts = [dict(zip(header, l.split(","))) for l in rows[1:]]
@@ -293,6 +294,11 @@ def map_command(exe, d):
     check("map --overwrite --refine 0: no boundary points", r.returncode == 0 and
           len(open(os.path.join(d, "m", "boundary.csv")).read().splitlines()) == 1, r.stdout + r.stderr)
     check("map: no staging folder left", not [f for f in os.listdir(d) if ".partial-" in f])
+    os.makedirs(os.path.join(d, "mine"))
+    write(os.path.join(d, "mine"), "notes.txt", "a user's file")
+    r = run([exe, "map", sweep, "--out", "mine", "--overwrite"], d)
+    check("map --overwrite never replaces a folder that is not a coulomb2d output (exit 2)",
+          r.returncode == 2 and os.listdir(os.path.join(d, "mine")) == ["notes.txt"], r.stderr)
 
 
 def main():

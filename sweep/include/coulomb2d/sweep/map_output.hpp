@@ -5,8 +5,9 @@
 //   map.dat               gnuplot data: index 0 the grid cells (x y regime x_lo x_hi y_lo y_hi
 //                         then the [map] fields), index 1 the boundary points (x y regime_lo
 //                         regime_hi), then the caller's extra blocks;
-//   map.gp, map.png, map.svg  the heatmaps: the regime with its boundary points, then one panel
-//                         per [map] field (re-render: `gnuplot map.gp` in the folder);
+//   map.gp                the gnuplot script of the heatmaps (map.png, map.svg): the regime with
+//                         its boundary points, then one panel per [map] field; the caller runs
+//                         `gnuplot map.gp` in the folder (outputs::run_program: no shell);
 //   map.json              what was computed: axes, regimes counted, boundary points, runs.
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -25,11 +26,9 @@ struct MapExtras {
   std::string regime_plot;
 };
 
-/// Writes the files and renders the figure. Returns map.json's content; `rendered` is false
-/// (and `why` says why) when gnuplot failed. Throws std::runtime_error when a file cannot be
-/// written.
+/// Writes the files (the folder must exist). Returns map.json's content. Throws
+/// std::runtime_error when a file cannot be written.
 nlohmann::json write_map(const Sweep&, const MapSettings&, const RegimeMap&,
-                         const std::filesystem::path& folder, const MapExtras&, bool& rendered,
-                         std::string& why);
+                         const std::filesystem::path& folder, const MapExtras&);
 
 } // namespace coulomb2d::sweep
