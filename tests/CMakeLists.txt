@@ -43,12 +43,14 @@ gtest_discover_tests(independent_slow_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX 
 add_test(NAME mutation COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation/mutate.py
                                --work ${CMAKE_BINARY_DIR}/mutation)
 set_tests_properties(mutation PROPERTIES LABELS mutation TIMEOUT 14400)
+coulomb2d_test_folder(sweep coulomb2d::sweep)
 
 add_subdirectory(stress)
 include(${PROJECT_SOURCE_DIR}/fuzz/stress.cmake) # the long fuzz run (label stress)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+add_subdirectory(cli/sweep) # `coulomb2d sweep`, `coulomb2d-mpi sweep` (issue 16)
 add_subdirectory(package) # install into a temporary prefix, build examples/cpp against it
 if(TARGET coulomb2d_python)
   add_subdirectory(python) # pytest of the Python module
