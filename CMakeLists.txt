@@ -65,6 +65,7 @@ endif()
 add_subdirectory(solver)
 add_subdirectory(reference)
 add_subdirectory(sweep) # parameter space: sweeps, MPI, regime maps (docs/sweeps.md)
+add_subdirectory(orbits) # periodic orbits and their stability (issue 15)
 if(COULOMB2D_BUILD_APP OR COULOMB2D_BUILD_REPRODUCTIONS)
   add_subdirectory(outputs) # output folders replaced whole, programs run without a shell
   add_subdirectory(reproductions)
