@@ -31,6 +31,7 @@ coulomb2d_test_folder(forcing)
 coulomb2d_test_folder(agreement coulomb2d::reference)
 coulomb2d_test_folder(outputs coulomb2d::outputs)
 coulomb2d_test_folder(independent coulomb2d::independent coulomb2d::reference)
+coulomb2d_test_folder(orbits coulomb2d::orbits coulomb2d::reference Eigen3::Eigen)
 # Its larger random set (label slow, left out of CI).
 add_executable(independent_slow_tests independent/slow/random_agreement_test.cpp)
 target_link_libraries(independent_slow_tests PRIVATE coulomb2d::solver coulomb2d::independent

@@ -319,6 +319,7 @@ private:
   SlideEnd approach_sigma() {
     SlideSigma sys{&scene_, rtol_, atol_};
     RadauIIA<5, SlideSigma> radau(sys, rtol_, counters_);
+    ++res_.stats.approaches;
     const Vec2 v{x_[2], x_[3]};
     const double sp = norm(v);
     const double rho_entry = sp;
@@ -376,6 +377,7 @@ private:
         st.f(w[0], x_, ft);
         x_ += ft * (t_end_ - w[0]);
         t_ = t_end_;
+        res_.stats.ended_in_sigma = true;
         return SlideEnd::end;
       }
       w = w1;

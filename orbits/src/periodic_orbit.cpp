@@ -89,10 +89,10 @@ public:
     out_.model = scene_.run.model;
     out_.multiple = o_.multiple;
     out_.stability_margin = o_.stability_margin;
-    const auto T = statistics_period(scene_);
-    if (!T) return fail("the scene's forcing has no common period (orbits need one)");
     if (!scene_.forcing.harmonic_only())
       return fail("orbits need harmonic forcing (a time series has no period map here)");
+    const auto T = statistics_period(scene_);
+    if (!T) return fail("the scene's forcing has no common period (orbits need one)");
     if (o_.multiple < 1 || o_.multiple > 1000) return fail("multiple must be 1 ... 1000");
     Tk_ = *T * o_.multiple;
     out_.period = Tk_;
@@ -158,7 +158,9 @@ private:
   }
 
   double tolerance(const State& s) const {
-    return o_.residual_tolerance > 0.0 ? o_.residual_tolerance : 100.0 * rtol_ * (1.0 + norm4(s));
+    // P's own error is ~ rtol (1 + |s|) (the orbit integrator against the scene's solver,
+    // tests/orbits): a smaller residual does not make s* more accurate.
+    return o_.residual_tolerance > 0.0 ? o_.residual_tolerance : rtol_ * (1.0 + norm4(s));
   }
 
   PeriodicOrbit newton(State s) {
@@ -247,6 +249,11 @@ private:
     out_.section_state = s;
     out_.residual_tolerance = tolerance(s);
     multipliers_from(r);
+    if (out_.multipliers.empty()) { // (eig refuses a non-finite matrix)
+      out_.converged = false;
+      out_.status = OrbitStatus::failed;
+      out_.message = "the monodromy matrix is not finite";
+    }
     // the state at the window start t0 = 0 (mod k T)
     State x0 = s;
     if (t_s_ > 0.0) {
@@ -345,7 +352,7 @@ private:
       out_.transverse.push_back(p);
     }
     // stable in 2-D only if the measured transverse growth is below 1 at every size as well
-    bool transverse_ok = !out_.transverse.empty();
+    bool transverse_ok = true;
     for (const auto& p : out_.transverse)
       transverse_ok = transverse_ok && p.growth < 1.0 - o_.stability_margin;
     out_.stable = out_.stable && transverse_ok;

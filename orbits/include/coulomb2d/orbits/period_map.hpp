@@ -42,6 +42,8 @@ struct MapStats {
   std::int64_t steps = 0;     ///< accepted steps (line flows: closed-form pieces)
   std::int64_t rejected = 0;
   double time_integrated = 0.0; ///< time units integrated
+  std::int64_t approaches = 0;  ///< exact 2-D: slides continued in sigma (approaches to a stop)
+  bool ended_in_sigma = false;  ///< exact 2-D: the end time fell inside such an approach
 };
 
 struct PeriodMapOptions {

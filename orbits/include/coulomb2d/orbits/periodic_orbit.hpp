@@ -43,7 +43,7 @@ struct OrbitOptions {
   std::optional<double> section_time;
   int max_iterations = 40;
   /// Converged when |P(s*) - s*| <= residual_tolerance; default (<= 0) derived from the
-  /// integration tolerance: 100 rtol (1 + |s*|) (docs/orbits.md, "Convergence").
+  /// integration tolerance: rtol (1 + |s*|), the error of P itself (docs/orbits.md, "Convergence").
   double residual_tolerance = 0.0;
   /// stable when every |mu| < 1 - stability_margin (multipliers are accurate to ~1e-8 at the
   /// default tolerances: docs/orbits.md).
@@ -51,7 +51,8 @@ struct OrbitOptions {
   /// A multiplier within this distance of the unit circle is named as the kind of loss of
   /// stability (fold, period doubling, Neimark-Sacker).
   double near_unit_circle = 0.05;
-  /// Line orbits: the sizes of the transverse perturbations whose growth is measured.
+  /// Line orbits: the sizes of the transverse perturbations whose growth is measured (empty: not
+  /// probed; `stable` is then the in-line verdict alone).
   std::vector<double> transverse_sizes = {1e-2, 1e-4, 1e-6, 1e-8};
   bool samples = true; ///< fill PeriodicOrbit::samples (one period of the orbit from t0)
 };
@@ -107,9 +108,12 @@ struct PeriodicOrbit {
   double residual_solver = 0.0;
   double residual_tolerance = 0.0;
   int newton_iterations = 0;
-  Mat4 monodromy{};                              ///< M = dP/ds at s* (at the section t_s)
-  std::vector<std::complex<double>> multipliers; ///< by decreasing modulus
+  Mat4 monodromy{}; ///< M = dP/ds at s* (at the section t_s)
+  /// By decreasing modulus; a line orbit's are the in-line block's (see `transverse`).
+  std::vector<std::complex<double>> multipliers;
   double spectral_radius = 0.0;
+  /// Every multiplier inside 1 - stability_margin; for a line orbit also every measured
+  /// transverse growth factor (TransverseProbe::growth).
   bool stable = false;
   double stability_margin = 0.0;
   CriticalKind critical = CriticalKind::none;
