@@ -10,5 +10,6 @@ void add_reference_command(CLI::App& app, int& exit_code);
 void add_reproduce_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_map_command(CLI::App& app, int& exit_code);
+void add_orbit_command(CLI::App& app, int& exit_code); ///< orbit_command.cpp (issue 15)
 
 } // namespace coulomb2d::app

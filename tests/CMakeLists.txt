@@ -31,7 +31,6 @@ coulomb2d_test_folder(forcing)
 coulomb2d_test_folder(agreement coulomb2d::reference)
 coulomb2d_test_folder(outputs coulomb2d::outputs)
 coulomb2d_test_folder(independent coulomb2d::independent coulomb2d::reference)
-coulomb2d_test_folder(orbits coulomb2d::orbits coulomb2d::reference Eigen3::Eigen)
 # Its larger random set (label slow, left out of CI).
 add_executable(independent_slow_tests independent/slow/random_agreement_test.cpp)
 target_link_libraries(independent_slow_tests PRIVATE coulomb2d::solver coulomb2d::independent
@@ -45,6 +44,11 @@ add_test(NAME mutation COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}
                                --work ${CMAKE_BINARY_DIR}/mutation)
 set_tests_properties(mutation PROPERTIES LABELS mutation TIMEOUT 14400)
 coulomb2d_test_folder(sweep coulomb2d::sweep)
+
+coulomb2d_test_folder(orbits coulomb2d::orbits coulomb2d::reference Eigen3::Eigen)
+add_test(NAME cli_orbit COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/orbits/orbit_cli.py
+                                $<TARGET_FILE:coulomb2d> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_orbit PROPERTIES LABELS cli TIMEOUT 300)
 
 add_subdirectory(stress)
 include(${PROJECT_SOURCE_DIR}/fuzz/stress.cmake) # the long fuzz run (label stress)

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "coulomb2d/analysis.hpp"
 #include "coulomb2d/energy.hpp"
@@ -350,6 +351,16 @@ private:
       const auto mu = eigenvalues2(p.block);
       p.growth = mu.empty() ? std::numeric_limits<double>::quiet_NaN() : std::abs(mu.front());
       out_.transverse.push_back(p);
+    }
+    if (!out_.transverse.empty()) {
+      std::string m = "; measured transverse growth (2-D event solver):";
+      char buf[64];
+      for (const auto& p : out_.transverse) {
+        std::snprintf(buf, sizeof buf, " %.6g at size %.0e,", p.growth, p.size);
+        m += buf;
+      }
+      m.pop_back();
+      out_.differentiable_reason += m;
     }
     // stable in 2-D only if the measured transverse growth is below 1 at every size as well
     bool transverse_ok = true;

@@ -1,0 +1,141 @@
+// `coulomb2d orbit SCENE.toml`: the scene's periodic orbit and its stability (issue 15,
+// docs/orbits.md).
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "commands.hpp"
+#include "coulomb2d/orbits/orbit_json.hpp"
+#include "coulomb2d/orbits/periodic_orbit.hpp"
+#include "coulomb2d/scene_file.hpp"
+
+namespace coulomb2d::app {
+
+namespace {
+
+struct OrbitArgs {
+  std::string scene;
+  std::string model, method;
+  std::optional<double> rtol, alpha;
+  int multiple = 1;
+  bool json = false;
+};
+
+int bad(const std::string& what) {
+  std::cerr << "error: " << what << '\n';
+  return 2;
+}
+
+std::string complex_text(std::complex<double> m) {
+  std::ostringstream s;
+  s << std::setprecision(10) << m.real();
+  if (m.imag() != 0.0) s << (m.imag() > 0 ? " + " : " - ") << std::abs(m.imag()) << " i";
+  s << "  (|mu| " << std::abs(m) << ")";
+  return s.str();
+}
+
+int run_orbit(const OrbitArgs& a) {
+  Scene scene;
+  try {
+    scene = read_scene(a.scene);
+  } catch (const SceneError& e) {
+    return bad(e.what());
+  }
+  if (!a.model.empty()) {
+    if (a.model == "moreau")
+      return bad("--model moreau: the orbit's period map runs the exact law itself; allowed: xia, "
+                 "xia-isotropic, exact (and --method for the marching run)");
+    const auto m = parse_model(a.model);
+    if (!m) return bad("--model " + a.model + ": allowed: xia, xia-isotropic, exact");
+    if (*m != scene.run.model) scene.run.method = Method::automatic;
+    scene.run.model = *m;
+  }
+  if (!a.method.empty()) {
+    const auto m = parse_method(a.method);
+    if (!m)
+      return bad("--method " + a.method +
+                 ": allowed: auto, dopri5, rk4, rosenbrock4, event, moreau (the marching run)");
+    scene.run.method = *m;
+  }
+  if (a.rtol && !(std::isfinite(*a.rtol) && *a.rtol > 0.0 && *a.rtol <= 1e-3))
+    return bad(a.scene + ": --rtol " + std::to_string(*a.rtol) +
+               ": must be a finite number > 0 and <= 1e-3");
+  if (a.alpha) scene.run.alpha = *a.alpha;
+  if (a.multiple < 1 || a.multiple > 1000)
+    return bad(a.scene + ": --multiple " + std::to_string(a.multiple) +
+               ": must be an integer 1 ... 1000");
+  if (a.rtol) scene.run.rtol = *a.rtol;
+  try {
+    validate_scene(scene); // the overrides obey the scene rules too
+  } catch (const SceneError& e) {
+    return bad(std::string(e.what()) + " (after the command-line overrides)");
+  }
+  for (const auto& [axis, f] : {std::pair{"x", &scene.forcing.x}, {"y", &scene.forcing.y}})
+    if (!f->harmonic_only())
+      return bad(a.scene + ": forcing." + axis +
+                 ".series: orbit needs harmonic forcing (a sum of harmonics with a common period)");
+  if (!statistics_period(scene))
+    return bad(a.scene + ": run.period: the forcing frequencies have no common period; orbit "
+                         "needs one (give run.period if the forcing has one)");
+
+  orbits::OrbitOptions o;
+  o.multiple = a.multiple;
+  o.rtol = a.rtol;
+  const orbits::PeriodicOrbit orb = orbits::periodic_orbit(scene, o);
+  if (a.json) {
+    std::cout << orbits::orbit_json(scene, orb).dump() << '\n';
+  } else {
+    std::cout << scene.title << "\n  " << to_string(orb.model) << " (" << orb.solver
+              << "): " << to_string(orb.status);
+    if (!orb.message.empty()) std::cout << ": " << orb.message;
+    std::cout << std::setprecision(10) << "\n  period " << orb.period << ", residual "
+              << orb.residual << " (tolerance " << orb.residual_tolerance << "; scene solver "
+              << orb.residual_solver << "), Newton iterations " << orb.newton_iterations
+              << "\n  fixed point at t0 = " << orb.window_start << ": [" << orb.fixed_point[0]
+              << ", " << orb.fixed_point[1] << ", " << orb.fixed_point[2] << ", "
+              << orb.fixed_point[3] << "]";
+    if (orb.section_time > 0.0) std::cout << " (Newton at t_s = " << orb.section_time << ")";
+    std::cout << "\n  multipliers" << (orb.line ? " (in-line block)" : "") << ":\n";
+    for (const auto& m : orb.multipliers) std::cout << "    " << complex_text(m) << '\n';
+    std::cout << "  spectral radius " << orb.spectral_radius << ", "
+              << (orb.stable ? "stable" : "not stable") << " (margin " << orb.stability_margin
+              << "), critical: " << to_string(orb.critical)
+              << "\n  differentiable: " << (orb.differentiable ? "yes" : "no") << " - "
+              << orb.differentiable_reason << '\n';
+    for (const auto& p : orb.transverse)
+      std::cout << "    transverse growth at size " << p.size << ": " << p.growth << '\n';
+    std::cout << "  stops per period " << orb.stops_per_period << ", stick fraction "
+              << orb.stick_fraction << ", max|x| " << orb.max_abs_x << ", max|y| " << orb.max_abs_y
+              << "\n  cost: " << orb.stats.rhs_calls << " rhs calls, "
+              << orb.stats.periods_integrated << " periods integrated\n";
+  }
+  return orb.converged ? 0 : 1;
+}
+
+} // namespace
+
+void add_orbit_command(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<OrbitArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("orbit", "The scene's periodic orbit (Newton on the period map) and its "
+                                  "Floquet multipliers (docs/orbits.md)");
+  cmd->add_option("scene", a->scene, "Scene file (TOML; keys: docs/scene-files.md)")->required();
+  cmd->add_option("--model", a->model, "Override run.model: xia | xia-isotropic | exact");
+  cmd->add_option("--method", a->method,
+                  "Override run.method (the marching run that starts Newton): auto | dopri5 | "
+                  "rk4 | rosenbrock4 | event | moreau");
+  cmd->add_option("--rtol", a->rtol,
+                  "The orbit integrator's tolerance (default: the scene's run.rtol or the "
+                  "model's default)");
+  cmd->add_option("--alpha", a->alpha, "Override run.alpha (Xia's sech parameter, > 0)");
+  cmd->add_option("--multiple", a->multiple, "k: the orbit's period is k statistics periods");
+  cmd->add_flag("--json", a->json, "Print exactly one JSON object on stdout");
+  cmd->footer("Exit codes: 0 converged, 1 not converged (or the flow failed; the status says "
+              "which), 2 bad input.");
+  cmd->callback([a, &exit_code] { exit_code = run_orbit(*a); });
+}
+
+} // namespace coulomb2d::app
