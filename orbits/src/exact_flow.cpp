@@ -165,7 +165,7 @@ struct SlideSigma {
   }
 };
 
-enum class SlideEnd { end, stop, failed };
+enum class SlideEnd { end, stop, reversal, failed };
 
 class ExactFlow {
 public:
@@ -202,6 +202,10 @@ public:
       const SlideEnd end = slide(e0);
       if (end == SlideEnd::failed) return finish(false);
       if (end == SlideEnd::end) break;
+      if (end == SlideEnd::reversal) { // slides back from rest along F_in, without a stick
+        e0 = exact::unit_or_zero(scene_.forcing.value(t_) - Vec2{x_[0], x_[1]});
+        continue;
+      }
       stuck = true;
     }
     return finish(true);
@@ -386,7 +390,7 @@ private:
       const auto L = sys.local(w);
       v_peak_ = std::max(v_peak_, L.rho);
       const double rate = sy_.mu_k - dot(L.F_in, L.e); // -dl/dsigma
-      if (L.rho <= rho_stop && rate > 0.0 && dot(L.F_in, L.e) >= 0.0) return stop(sys, w, Z);
+      if (L.rho <= rho_stop && rate > 0.0) return stop(sys, w, Z);
       if (rate < 0.0 && L.rho > 2.0 * rho_entry) { // the speed grows again: back to t
         to_t(w, Z);
         t_ = w[0];
@@ -416,9 +420,16 @@ private:
     Y_ = Y;
   }
 
-  // The stop extrapolated from w (|v| = rho <= rho_stop, decelerating along F_in):
+  // The stop extrapolated from w (|v| = rho <= rho_stop, decelerating):
   // t* = t + rho/r, q* = q + rho^2/(2 r) e, r = mu_k - F_in.e, with their derivatives; then the
-  // collapse onto the stuck state (q*, 0).
+  // collapse onto the stuck state (q*, 0). Moving along F_in (F_in.e > 0) it is a turning stop.
+  // Moving against F_in (a nearly collinear approach, F_in.e < 0) the exact law turns the
+  // direction towards F_in at a speed that shrinks without bound as the approach becomes
+  // collinear (the angle to -F_in grows like |v|^(-|F_in|/r)); whether and where that turn is
+  // resolved is a matter of round-off (Radau's L-stability damps the growing angle for long
+  // sigma steps), so it is decided here, at rho_stop: with |F_in| > mu_k the mass slides back
+  // along F_in at once (a reversal without stick, also when |F_in| <= mu_s: only an exactly
+  // collinear motion sticks there), otherwise it stops. Not differentiable.
   SlideEnd stop(const SlideSigma& sys, const Vec5& w, const Sens5& Z) {
     const auto L = sys.local(w);
     const double rho = L.rho, r = sy_.mu_k - dot(L.F_in, L.e);
@@ -445,13 +456,22 @@ private:
       (void)dts; // the stop time does not enter the stuck state (the breakaway depends on q* only)
     }
     const Vec2 F_at = scene_.forcing.value(ts) - qs;
+    x_ << qs.x, qs.y, 0.0, 0.0;
+    if (dot(L.F_in, L.e) < 0.0) { // a nearly collinear approach against F_in
+      non_differentiable("a nearly collinear approach to rest against F_in at t = " +
+                         std::to_string(ts) + " (the turn towards F_in is not resolved)");
+      const bool back = norm(F_at) > sy_.mu_k;
+      res_.events.push_back({back ? EventKind::reversal : EventKind::stop, ts, qs, norm(F_at)});
+      t_ = std::min(ts, t_end_);
+      if (t_ >= t_end_) return SlideEnd::end;
+      return back ? SlideEnd::reversal : SlideEnd::stop;
+    }
     res_.events.push_back({EventKind::stop, ts, qs, r});
     if (!(r > 1e-9 * std::max(sy_.mu_k, 1e-300)))
       non_differentiable("a stop where |F_in| = mu_k (the speed's fall rate vanishes)");
     if (exact::stop_is_reversal(F_at, scene_.forcing.rate(ts), sy_.mu_s)) {
       return failed("a turning stop with |F_in| > mu_s at t = " + std::to_string(ts));
     }
-    x_ << qs.x, qs.y, 0.0, 0.0;
     t_ = ts;
     if (t_ >= t_end_) { // (the stop falls within round-off of the end)
       t_ = t_end_;

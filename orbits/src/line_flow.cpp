@@ -134,9 +134,9 @@ PeriodMapResult exact_flow_line(const Scene& scene, Vec2 d, double t0, const Sta
     for (int j = 0; j < 4; ++j) res.jacobian[i][j] = nan;
   if (res.differentiable) {
     res.differentiable = false;
-    res.reason = "a line orbit: the in-line 2 x 2 block is differentiable; the transverse "
-                 "directions are not (a perturbation off the line turns at every reversal and "
-                 "stop, by an amount that depends on its size)";
+    res.reason = "a line orbit: the in-line 2 x 2 block is the derivative; the transverse block "
+                 "is not computed (off the line every reversal and stop is a turn of the "
+                 "velocity at vanishing speed, whose outcome depends on the perturbation)";
   }
   res.ok = true;
   return res;

@@ -66,8 +66,10 @@ nlohmann::json orbit_json(const Scene& scene, const PeriodicOrbit& o) {
       t.push_back({{"size", p.size},
                    {"block", matrix_json(p.block)},
                    {"growth", number(p.growth)},
-                   {"inline_drift", number(p.inline_drift)}});
+                   {"inline_drift", number(p.inline_drift)},
+                   {"displacement", number(p.displacement)}});
     l["transverse"] = t;
+    l["transverse_continuous"] = o.transverse_continuous;
     j["line"] = l;
   } else {
     j["monodromy"] = matrix_json(o.monodromy);

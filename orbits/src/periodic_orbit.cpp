@@ -311,62 +311,73 @@ private:
     if (o_.samples) out_.samples = sol.samples;
   }
 
-  // A line orbit's transverse behaviour: P of the 2-D event solver at perturbed states.
+  // A line orbit's transverse behaviour: P of the 2-D exact law (this library's 2-D flow, which
+  // resolves the turn of a nearly collinear approach at any speed in sigma) at perturbed states.
   void probe_transverse(const State& s) {
     const Vec2 d = *unknowns_.line, nrm{-d.y, d.x};
-    const Scene sh = time_shifted(scene_, t_s_);
+    PeriodMapOptions po = map_options_;
+    po.jacobian = false;
+    bool continuous = true;
     for (const double h : o_.transverse_sizes) {
       TransverseProbe p;
       p.size = h;
       for (int col = 0; col < 2; ++col) {
-        Scene pert = sh;
-        pert.start = s;
-        if (col == 0) {
-          pert.start[ix] += h * nrm.x;
-          pert.start[iy] += h * nrm.y;
-        } else {
-          pert.start[ivx] += h * nrm.x;
-          pert.start[ivy] += h * nrm.y;
-        }
-        pert.run.model = Model::exact;
-        pert.run.method = Method::event;
-        pert.run.duration = Tk_;
-        pert.run.rtol = rtol_;
-        pert.run.atol = atol_;
-        SolveOptions so;
-        so.record_from = Tk_;
-        const Solution sol = solve_exact_event(pert, so);
-        out_.stats.rhs_calls += sol.stats.rhs_calls;
+        State x = s;
+        const int base = col == 0 ? 0 : 2; // position or velocity
+        x[base] += h * nrm.x;
+        x[base + 1] += h * nrm.y;
+        const PeriodMapResult r = detail_flow_2d(x, po);
+        out_.stats.rhs_calls += r.stats.rhs_calls;
         out_.stats.periods_integrated += 1.0;
-        if (!sol.ok() || sol.samples.empty()) {
-          p.growth = std::numeric_limits<double>::quiet_NaN();
+        if (!r.ok) {
+          p.displacement = std::numeric_limits<double>::quiet_NaN();
+          continuous = false;
           continue;
         }
-        const State e = minus(sol.samples.back().state, s);
+        const State e = minus(r.state, s);
         p.block[0][col] = (nrm.x * e[0] + nrm.y * e[1]) / h;
         p.block[1][col] = (nrm.x * e[2] + nrm.y * e[3]) / h;
-        if (col == 0)
-          p.inline_drift = std::hypot(d.x * e[0] + d.y * e[1], d.x * e[2] + d.y * e[3]) / h;
+        p.inline_drift = std::max(p.inline_drift,
+                                  std::hypot(d.x * e[0] + d.y * e[1], d.x * e[2] + d.y * e[3]) / h);
+        p.displacement = std::max(p.displacement, norm4(e));
       }
       const auto mu = eigenvalues2(p.block);
       p.growth = mu.empty() ? std::numeric_limits<double>::quiet_NaN() : std::abs(mu.front());
       out_.transverse.push_back(p);
     }
+    // P continuous across the line: the displacement shrinks with the perturbation (at the
+    // smallest size at most 1e3 times it; a stop on the line with mu_k < |F_in| < mu_s becomes a
+    // turn-around without a stick off the line, a jump of O(1) whatever the size)
     if (!out_.transverse.empty()) {
-      std::string m = "; measured transverse growth (2-D event solver):";
-      char buf[64];
+      const TransverseProbe& smallest =
+          *std::min_element(out_.transverse.begin(), out_.transverse.end(),
+                            [](const auto& a, const auto& b) { return a.size < b.size; });
+      continuous = continuous && smallest.displacement <= 1e3 * smallest.size;
+      out_.transverse_continuous = continuous;
+      std::string m = "; measured transverse growth (the 2-D flow):";
+      char buf[96];
       for (const auto& p : out_.transverse) {
-        std::snprintf(buf, sizeof buf, " %.6g at size %.0e,", p.growth, p.size);
+        std::snprintf(buf, sizeof buf, " %.6g at size %.0e (displacement %.2g),", p.growth, p.size,
+                      p.displacement);
         m += buf;
       }
       m.pop_back();
+      if (!continuous)
+        m += "; P is discontinuous across the line: a transverse perturbation of any size moves "
+             "the state by O(1) after one period (a stop on the line does not stick off it)";
       out_.differentiable_reason += m;
     }
-    // stable in 2-D only if the measured transverse growth is below 1 at every size as well
-    bool transverse_ok = true;
+    // stable in 2-D only if P is continuous across the line and the measured transverse growth
+    // is below 1 at every size as well
+    bool transverse_ok = continuous;
     for (const auto& p : out_.transverse)
       transverse_ok = transverse_ok && p.growth < 1.0 - o_.stability_margin;
     out_.stable = out_.stable && transverse_ok;
+  }
+
+  // The 2-D exact flow of one period from the section (off the line: not the line flow).
+  PeriodMapResult detail_flow_2d(const State& x, const PeriodMapOptions& po) const {
+    return period_map(scene_, t_s_, x, Tk_, po); // x is off the line: the 2-D flow
   }
 
   // A rest orbit: the whole period stuck at q (the map at a stuck state, period_map.hpp).

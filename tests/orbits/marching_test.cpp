@@ -96,4 +96,28 @@ TEST(Marching, TheVerdictIsWhatAPerturbedRunDoes) {
   }
 }
 
+TEST(Marching, OffTheLineAStopOfShawsOrbitDoesNotStick) {
+  // The symmetric orbit's stops have mu_k < |F_in| = 0.44 < mu_s: on the line the mass sticks,
+  // off it the exact law turns the velocity towards F_in at vanishing speed and the mass slides
+  // back at once. So P jumps across the line (measured displacement 0.13 after one period for
+  // every size 1e-2 ... 1e-8): stable in 1-D (0.708), not in 2-D.
+  Scene scene;
+  const double Omega = 0.55;
+  const reference::OscillatorParameters p{1.0, Omega, 0.1, 0.3, 0.6};
+  const auto ts = reference::two_stop(p);
+  ASSERT_TRUE(ts.exists);
+  scene = line_scene(1.0, Omega, 0.1, 0.3, 0.6);
+  const double t_mid = std::fmod(ts.breakaway_phase / Omega + 0.5 * ts.slide_time, 2 * pi / Omega);
+  const auto y = reference::two_stop_state(p, ts, t_mid);
+  orbits::OrbitOptions o;
+  o.initial_guess = State{y[0], 0.0, y[1], 0.0};
+  o.section_time = t_mid;
+  const auto orb = orbits::periodic_orbit(scene, o);
+  ASSERT_TRUE(orb.converged);
+  EXPECT_LT(std::abs(orb.multipliers[0]), 1.0);
+  EXPECT_FALSE(orb.transverse_continuous);
+  EXPECT_FALSE(orb.stable);
+  for (const auto& q : orb.transverse) EXPECT_GT(q.displacement, 0.05);
+}
+
 } // namespace

@@ -74,13 +74,14 @@ enum class CriticalKind {
 };
 std::string_view to_string(CriticalKind);
 
-/// A line orbit's transverse behaviour, measured: P of the 2-D exact law (the event solver) at
-/// s* + h n and s* + h n' (n = the line's normal in position, n' in velocity), divided by h.
+/// A line orbit's transverse behaviour, measured: P of the 2-D exact law (period_map's 2-D flow)
+/// at s* + h n and s* + h n' (n = the line's normal in position, n' in velocity), divided by h.
 struct TransverseProbe {
   double size = 0.0;         ///< h
   Mat2 block{};              ///< columns: d(q.n, v.n)(t1) per unit h of position, of velocity
   double growth = 0.0;       ///< the spectral radius of `block`
-  double inline_drift = 0.0; ///< |in-line part of P(s* + h n) - P(s*)| / h (second-order effects)
+  double inline_drift = 0.0; ///< max |in-line part of P(s* + h n) - P(s*)| / h over both columns
+  double displacement = 0.0; ///< max |P(s* + h n) - P(s*)| over both columns (absolute)
 };
 
 struct OrbitStatsTotal {
@@ -125,6 +126,9 @@ struct PeriodicOrbit {
   Mat2 inline_block{};
   std::vector<std::complex<double>> inline_multipliers;
   std::vector<TransverseProbe> transverse;
+  /// The displacement of the smallest probe is at most 1e3 times its size (false: P jumps across
+  /// the line; then `stable` is false).
+  bool transverse_continuous = true;
   // The orbit over one period [t0, t0 + k T], from the scene's marching solver (analyse()):
   double stops_per_period = 0.0; ///< whole-mass stick intervals beginning in one period k T
   double stick_fraction = 0.0;
