@@ -9,7 +9,8 @@ list(REMOVE_ITEM repro_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
 add_library(coulomb2d_repro STATIC ${repro_sources})
 target_include_directories(coulomb2d_repro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(coulomb2d_repro PUBLIC coulomb2d::solver coulomb2d::reference coulomb2d::sweep
-                      nlohmann_json::nlohmann_json PRIVATE coulomb2d::outputs coulomb2d_warnings)
+                      nlohmann_json::nlohmann_json PRIVATE coulomb2d::orbits coulomb2d::outputs
+                      coulomb2d_warnings)
 target_compile_definitions(coulomb2d_repro PRIVATE
   COULOMB2D_REPRO_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 

@@ -11,6 +11,7 @@
 #include "coulomb2d/reference/two_stop.hpp"
 #include "figures.hpp"
 #include "scene_runs.hpp"
+#include "stability.hpp"
 
 namespace coulomb2d::repro {
 
@@ -66,6 +67,7 @@ int reproduce_denhartog(const ReproOptions& options) {
            {"stops_per_period", stop_counts(run_).whole}});
       const std::string name = "denhartog_Omega_" + fmt(Om) + "_r_" + fmt(r);
       if (dh.exists) {
+        add_stability(res, name, run_); // issue 15: the in-line block against the closed form
         res.check(name + "_amplitude", rel_err(A, dh.amplitude), 0.0, 1e-8, Kind::quantitative,
                   "exact 1-D run (" + run_.sol.solver +
                       ") against Den Hartog's X0 = " + fmt(dh.amplitude, 12) + ", relative");

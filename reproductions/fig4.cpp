@@ -12,6 +12,7 @@
 #include "coulomb2d/reference/two_stop.hpp"
 #include "figures.hpp"
 #include "scene_runs.hpp"
+#include "stability.hpp"
 
 namespace coulomb2d::repro {
 
@@ -40,6 +41,7 @@ int reproduce_fig4(const ReproOptions& options) {
 
   const SceneRuns S = run_all(res, "fig4", "fig4.toml", alpha);
   check_runs_finished(res, "fig4", S);
+  add_stability(res, "fig4", S); // issue 15: the orbit's multipliers
   const Run& E = S.exact;
   res.check_true(
       "fig4_exact_solver_is_analytic_1d", E.sol.solver == "exact/analytic-1d", Kind::quantitative,

@@ -10,6 +10,7 @@
 #include "coulomb2d/trajectory.hpp"
 #include "figures.hpp"
 #include "scene_runs.hpp"
+#include "stability.hpp"
 
 namespace coulomb2d::repro {
 
@@ -70,6 +71,7 @@ int reproduce_fig5(const ReproOptions& options) {
   // ---- left: the circle ----
   const SceneRuns L = run_all(res, "fig5 left", "fig5_left.toml", alpha);
   check_runs_finished(res, "fig5_left", L);
+  add_stability(res, "fig5_left", L); // issue 15: the circle's multipliers, closed form
   const System& sys = L.exact.scene.system;
   const auto circle = reference::rotating_circle(0.5, 0.2, sys.xi_x, sys.mu_k, sys.mu_s);
   res.note("closed-form circle: radius " + fmt(circle.radius, 15) + ", lag " +
@@ -167,6 +169,7 @@ int reproduce_fig5(const ReproOptions& options) {
 
   // ---- right: no motion ----
   const SceneRuns R = run_all(res, "fig5 right", "fig5_right.toml", alpha);
+  add_stability(res, "fig5_right", R.exact); // issue 15: rest, neutral
   const auto cr = reference::rotating_circle(0.3, 0.2, sys.xi_x, sys.mu_k, sys.mu_s);
   res.check_true("fig5_right_closed_form_never_moves", !cr.moves, Kind::quantitative,
                  "reference::rotating_circle: beta = 0.3 <= mu_s = 0.4, so |F_in| = beta never "

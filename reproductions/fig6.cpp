@@ -7,6 +7,7 @@
 #include "coulomb2d/trajectory.hpp"
 #include "figures.hpp"
 #include "scene_runs.hpp"
+#include "stability.hpp"
 
 namespace coulomb2d::repro {
 
@@ -74,6 +75,7 @@ int reproduce_fig6(const ReproOptions& options) {
                  "The steady orbit is reached after a few periods (xi = 1).");
   const SceneRuns S = run_all(res, "fig6", "fig6.toml", alpha);
   check_runs_finished(res, "fig6", S);
+  add_stability(res, "fig6", S); // issue 15: the orbit's multipliers
   const Run& E = S.exact;
   const StopCounts ce = stop_counts(E), cx = stop_counts(S.xia), ci = stop_counts(S.iso);
   res.check("fig6_exact_stops_per_cycle", ce.whole, 2.0, 0.0, Kind::claim,

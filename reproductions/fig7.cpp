@@ -12,6 +12,7 @@
 
 #include "figures.hpp"
 #include "scene_runs.hpp"
+#include "stability.hpp"
 
 namespace coulomb2d::repro {
 
@@ -38,6 +39,7 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
               double pinned_A, double alpha, json& table) {
   const SceneRuns S = run_all(res, "fig7 " + side, file, alpha);
   check_runs_finished(res, "fig7_" + side, S);
+  add_stability(res, "fig7_" + side, S); // issue 15: the orbit's multipliers
   const Readings e = readings_of(S.exact), x = readings_of(S.xia), i = readings_of(S.iso),
                  l = readings_of(S.literal);
   table[side] = {{"paper", {{"x", px}, {"y", py}}},

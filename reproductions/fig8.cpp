@@ -4,6 +4,7 @@
 
 #include "figures.hpp"
 #include "scene_runs.hpp"
+#include "stability.hpp"
 
 namespace coulomb2d::repro {
 
@@ -28,6 +29,7 @@ int reproduce_fig8(const ReproOptions& options) {
   res.assumption("start", "rest at the origin", "Not stated.", "Transient only (xi = 1).");
   const SceneRuns S = run_all(res, "fig8", "fig8.toml", alpha);
   check_runs_finished(res, "fig8", S);
+  add_stability(res, "fig8", S); // issue 15: the orbit's multipliers
   const Run& E = S.exact;
   for (const Run* r : {&S.exact, &S.xia, &S.iso})
     res.check_true("fig8_" + std::string(to_string(r->scene.run.model)) + "_orbit_curve",
