@@ -4,6 +4,7 @@
 file(GLOB repro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fig*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/denhartog.cpp ${CMAKE_CURRENT_SOURCE_DIR}/beyond_timeseries.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/map_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaw.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 list(REMOVE_ITEM repro_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
 add_library(coulomb2d_repro STATIC ${repro_sources})
@@ -22,7 +23,7 @@ endif()
 find_program(GNUPLOT_EXECUTABLE gnuplot REQUIRED)
 
 set(repro_figures fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries map_denhartog
-    map_elliptic)
+    map_elliptic shaw)
 foreach(fig IN LISTS repro_figures)
   add_executable(${fig} ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
   target_link_libraries(${fig} PRIVATE coulomb2d_repro coulomb2d_warnings)

@@ -17,6 +17,7 @@ int reproduce_denhartog(const ReproOptions&);
 int reproduce_beyond_timeseries(const ReproOptions&); ///< issue 9: not a figure of the paper
 int reproduce_map_denhartog(const ReproOptions&);     ///< issue 16: Den Hartog's regime map
 int reproduce_map_elliptic(const ReproOptions&);      ///< issue 16: elliptic forcing map
+int reproduce_shaw(const ReproOptions&); ///< issue 15: Shaw's two-stop orbits, not in the paper
 
 using FigureEntry = int (*)(const ReproOptions&);
 /// The entry point of a figure by name ("fig3" ... "fig8", "denhartog", "beyond_timeseries");
