@@ -30,3 +30,9 @@ add_test(NAME bench_peer_siconos
          COMMAND ${COULOMB2D_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/peer_siconos.py
                  --json ${CMAKE_BINARY_DIR}/bench/benchmark.json --periods 10 --dt 1e-2 5e-3)
 set_tests_properties(bench_peer_siconos PROPERTIES LABELS peer SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The orbit solver against marching to steady_residual 1e-10 (issue 15), side by side in one run:
+# build/bench/orbits_bench (not a ctest: speed lives in benchmarks).
+add_executable(orbits_bench orbits_bench.cpp)
+target_link_libraries(orbits_bench PRIVATE coulomb2d::solver coulomb2d::orbits benchmark::benchmark
+                      coulomb2d_warnings)

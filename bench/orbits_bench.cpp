@@ -1,0 +1,132 @@
+// The orbit solver against marching (issue 15, "Speed"): on two lightly damped scenes of the exact
+// law, the cost of the periodic orbit to residual 1e-10 (periodic_orbit: a 3-period march, then
+// Newton on P(s) - s) against marching from rest until steady_residual = |s(t) - s(t - T)| is
+// 1e-10, both at the same integration tolerance (rtol 1e-11, atol rtol/100). Both are run in each
+// iteration, side by side, and the ratios are counters of the same row:
+//   orbit_ms, march_ms, time_ratio = march/orbit; orbit_rhs, march_rhs, rhs_ratio;
+//   orbit_residual, march_residual, march_periods, |s*_orbit - s_march| at the window start, and
+//   the orbit's spectral radius rho (a march's transient decays like rho^n: it sets march_periods).
+// Scenes: the rotating-force circle (beta 0.5, Omega 0.2, mu 0.4, xi 0.02) and the stick-slip
+// orbit of Fig. 6's forcing (beta 0.5, Omega 0.2, phi_y = pi/4, mu 0.4) with xi 0.05.
+// Run: build/bench/orbits_bench --benchmark_filter=. (Iterations(1): a march takes seconds).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "coulomb2d/orbits/periodic_orbit.hpp"
+#include "coulomb2d/scene.hpp"
+#include "coulomb2d/solve.hpp"
+#include "coulomb2d/trajectory.hpp"
+
+namespace {
+
+using namespace coulomb2d;
+constexpr double pi = std::numbers::pi;
+constexpr double rtol = 1e-11, target = 1e-10;
+
+Scene scene_of(double xi, double phi_y) {
+  Scene s;
+  s.system.xi_x = xi;
+  s.system.xi_y = xi;
+  s.system.mu_s = 0.4;
+  s.system.mu_k = 0.4;
+  s.forcing.x = AxisForcing::harmonic(0.5, 0.2, 0.0);
+  s.forcing.y = AxisForcing::harmonic(0.5, 0.2, phi_y);
+  s.run.model = Model::exact;
+  s.run.rtol = rtol;
+  return s;
+}
+
+double dist(const State& a, const State& b) {
+  double r = 0.0;
+  for (int i = 0; i < 4; ++i) r += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(r);
+}
+
+struct March {
+  double residual = INFINITY, periods = 0.0;
+  std::int64_t rhs = 0;
+  State state{};
+  bool ok = true;
+};
+
+// From rest, chunks of `chunk` periods (each a new solve() from the last state) (each continuing
+// from the last state) until the last period's |s(t) - s(t - T)| <= target; at most 2000 periods.
+March march(const Scene& scene, double T, int chunk) {
+  March m;
+  State s = scene.start;
+  while (m.residual > target && m.periods < 2000) {
+    Scene c = scene; // whole periods: the forcing phase is the same at each chunk's start
+    c.start = s;
+    c.run.duration = chunk * T;
+    SolveOptions so;
+    so.record_from = (chunk - 1) * T - 1e-9 * T;
+    const Solution sol = solve(c, so);
+    if (!sol.ok()) {
+      m.ok = false;
+      break;
+    }
+    m.rhs += sol.stats.rhs_calls;
+    m.periods += chunk;
+    s = sol.samples.back().state;
+    m.residual = dist(s, interpolate(sol, (chunk - 1) * T));
+  }
+  m.state = s;
+  return m;
+}
+
+void side_by_side(benchmark::State& st, const Scene& scene, int chunk) {
+  const double T = statistics_period(scene).value();
+  for (auto _ : st) {
+    const auto t0 = std::chrono::steady_clock::now();
+    orbits::OrbitOptions o;
+    o.residual_tolerance = target;
+    o.samples = false;
+    const orbits::PeriodicOrbit orb = orbits::periodic_orbit(scene, o);
+    const auto t1 = std::chrono::steady_clock::now();
+    const March m = march(scene, T, chunk);
+    const auto t2 = std::chrono::steady_clock::now();
+    if (!orb.converged || !m.ok || m.residual > target) {
+      st.SkipWithError(orb.converged ? "the march did not reach 1e-10" : orb.message.c_str());
+      return;
+    }
+    const double orbit_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+    const double march_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+    st.counters["orbit_ms"] = orbit_ms;
+    st.counters["march_ms"] = march_ms;
+    st.counters["time_ratio"] = march_ms / orbit_ms;
+    st.counters["orbit_rhs"] = static_cast<double>(orb.stats.rhs_calls);
+    st.counters["march_rhs"] = static_cast<double>(m.rhs);
+    st.counters["rhs_ratio"] = static_cast<double>(m.rhs) /
+                               static_cast<double>(std::max<std::int64_t>(1, orb.stats.rhs_calls));
+    st.counters["orbit_residual"] = orb.residual;
+    st.counters["march_residual"] = m.residual;
+    st.counters["march_periods"] = m.periods;
+    st.counters["orbit_periods"] = orb.stats.periods_integrated;
+    st.counters["fixed_point_vs_march"] = dist(orb.fixed_point, m.state);
+    st.counters["stops_per_period"] = orb.stops_per_period;
+    st.counters["spectral_radius"] = orb.spectral_radius; // the transient decays like rho^n
+  }
+}
+
+} // namespace
+
+// chunk 1: the march stops at the first period that meets 1e-10, but each restart costs the event
+// solver's start (measured ~40 % more rhs per period on the circle); chunk 5: fewer restarts, up to
+// 4 periods past the first that meets it. Both rows are given; neither is tuned.
+BENCHMARK_CAPTURE(side_by_side, circle_xi_0_02_chunk_1, scene_of(0.02, -0.5 * pi), 1)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(side_by_side, circle_xi_0_02_chunk_5, scene_of(0.02, -0.5 * pi), 5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(side_by_side, stick_slip_xi_0_05_chunk_1, scene_of(0.05, 0.25 * pi), 1)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(side_by_side, stick_slip_xi_0_05_chunk_5, scene_of(0.05, 0.25 * pi), 5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
