@@ -1,14 +1,16 @@
 #pragma once
-// Radau IIA of order 5 for a 4-dimensional system y' = f(y, t): the algorithm of Hairer and
+// Radau IIA of order 5 for an N-dimensional system y' = f(y, t) (N = 4: a slide in t; N = 5: the
+// approach to a stop in the variable sigma, exact_event.cpp): the algorithm of Hairer and
 // Wanner's RADAU5 (Solving Ordinary Differential Equations II, 2nd ed., Sec. IV.8): three
 // collocation stages at c = (4 - sqrt 6)/10, (4 + sqrt 6)/10, 1; the simplified Newton iteration
-// on the stage system transformed by T (one real and one complex 4x4 LU per step, or for a
-// second-order system's Jacobian 2x2 Schur-complement solves); the starting
+// on the stage system transformed by T (one real and one complex N x N LU per step, or for a
+// 4-D second-order system's Jacobian 2x2 Schur-complement solves); the starting
 // values from the previous step's collocation polynomial; the embedded error estimate
 // (I - h gamma0 J)^-1 [f(y0) + (d1 Z1 + d2 Z2 + d3 Z3)/h] of ESTRAD; a tolerance transformation
 // (rtol -> 0.2 rtol^(4/5), for a global error proportional to rtol: RADAU5's 0.1 rtol^(2/3) is
 // for the local one); Gustafsson's predictive step-size controller. Internal to solver/src
-// (the exact event solver's stiff slides: exact_event.cpp).
+// (the exact event solver's stiff slides and stiff approaches: exact_event.cpp). For N = 4 the
+// arithmetic is that of the 4-D version it generalises (same steps, same bits).
 //
 // Why here: a slide at speed |v| has the friction-direction relaxation rate mu_k/|v| (PHYSICS.md,
 // exact law): explicit steps are limited to about |v|/(2 mu_k) however smooth the motion, and
@@ -23,8 +25,10 @@
 
 namespace coulomb2d::detail {
 
-using Vec4 = std::array<double, 4>;
-using Mat4 = std::array<std::array<double, 4>, 4>;
+template <int N> using VecN = std::array<double, N>;
+template <int N> using MatN = std::array<std::array<double, N>, N>;
+using Vec4 = VecN<4>;
+using Mat4 = MatN<4>;
 
 /// A complex number with plain arithmetic: std::complex's operators guard against NaN and
 /// overflow by a library call (__muldc3, __divdc3), 20 % of a stiff step in the profile; the
@@ -49,47 +53,47 @@ struct Cx {
   friend constexpr bool operator==(Cx a, Cx b) { return a.re == b.re && a.im == b.im; }
 };
 
-/// Dense LU with partial pivoting of a 4x4 matrix (real or complex).
-template <class T> class Lu4 {
+/// Dense LU with partial pivoting of an N x N matrix (real or complex).
+template <class T, int N = 4> class LuN {
 public:
-  T a[4][4]{};
+  T a[N][N]{};
   /// a = g I - J, factored (a Radau step's matrices); false when singular
-  bool factor(T g, const Mat4& J) {
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) a[i][j] = T(-J[i][j]);
-    for (int i = 0; i < 4; ++i) a[i][i] += g;
+  bool factor(T g, const MatN<N>& J) {
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j) a[i][j] = T(-J[i][j]);
+    for (int i = 0; i < N; ++i) a[i][i] += g;
     return factor();
   }
   bool factor() {
-    for (int i = 0; i < 4; ++i) piv_[i] = i;
-    for (int k = 0; k < 4; ++k) {
+    for (int i = 0; i < N; ++i) piv_[i] = i;
+    for (int k = 0; k < N; ++k) {
       int p = k;
-      for (int i = k + 1; i < 4; ++i)
+      for (int i = k + 1; i < N; ++i)
         if (magnitude(a[i][k]) > magnitude(a[p][k])) p = i;
       if (a[p][k] == T(0)) return false;
       if (p != k) {
-        for (int j = 0; j < 4; ++j) std::swap(a[p][j], a[k][j]);
+        for (int j = 0; j < N; ++j) std::swap(a[p][j], a[k][j]);
         std::swap(piv_[p], piv_[k]);
       }
       inv_[k] = reciprocal(a[k][k]);
-      for (int i = k + 1; i < 4; ++i) {
+      for (int i = k + 1; i < N; ++i) {
         a[i][k] *= inv_[k];
-        for (int j = k + 1; j < 4; ++j) a[i][j] -= a[i][k] * a[k][j];
+        for (int j = k + 1; j < N; ++j) a[i][j] -= a[i][k] * a[k][j];
       }
     }
     return true;
   }
-  void solve(T b[4]) const {
-    T y[4];
-    for (int i = 0; i < 4; ++i) {
+  void solve(T b[N]) const {
+    T y[N];
+    for (int i = 0; i < N; ++i) {
       y[i] = b[piv_[i]];
       for (int j = 0; j < i; ++j) y[i] -= a[i][j] * y[j];
     }
-    for (int i = 3; i >= 0; --i) {
-      for (int j = i + 1; j < 4; ++j) y[i] -= a[i][j] * y[j];
+    for (int i = N - 1; i >= 0; --i) {
+      for (int j = i + 1; j < N; ++j) y[i] -= a[i][j] * y[j];
       y[i] *= inv_[i];
     }
-    for (int i = 0; i < 4; ++i) b[i] = y[i];
+    for (int i = 0; i < N; ++i) b[i] = y[i];
   }
 
 private:
@@ -101,9 +105,10 @@ private:
     const double n = z.re * z.re + z.im * z.im;
     return {z.re / n, -z.im / n};
   }
-  int piv_[4] = {0, 1, 2, 3};
-  T inv_[4]{};
+  int piv_[N]{};
+  T inv_[N]{};
 };
+template <class T> using Lu4 = LuN<T, 4>;
 
 /// The same solve for a second-order system's matrix g I - J with J = [[0, I], [K, D]] (y = (q,
 /// v), q' = v: the exact model's slides, whatever its forces): by the Schur complement on the
@@ -162,12 +167,14 @@ struct RadauStats {
   std::int64_t decompositions = 0; ///< Jacobians with their two LU decompositions
 };
 
-/// F: void(const Vec4& y, Vec4& f, double t).
-/// Jac: void(const Vec4& y, double t, double h, const Vec4& f, Mat4& J): J at (y, t), with f the
+/// F: void(const Vec& y, Vec& f, double t).
+/// Jac: void(const Vec& y, double t, double h, const Vec& f, Mat& J): J at (y, t), with f the
 /// right-hand side at the step start (f(y, t) when the step has no prediction, which includes a
 /// start from rest: the one case where SlipJacobian uses f) and h the step being attempted.
-template <class F, class Jac> class Radau5 {
+template <class F, class Jac, int N = 4> class Radau5 {
 public:
+  using Vec = VecN<N>;
+  using Mat = MatN<N>;
   Radau5(F f, Jac jac, double rtol, double atol, RadauStats& stats)
       : f_(f), jac_(jac), stats_(&stats) {
     const double q = atol / rtol;
@@ -193,24 +200,24 @@ public:
 
   /// One attempted step of size h from (y, t): true with y1 = y(t + h). Either way h_next is the
   /// proposal for the next attempt.
-  bool try_step(const Vec4& y, double t, Vec4& y1, double h, double& h_next) {
-    Vec4 f0;
+  bool try_step(const Vec& y, double t, Vec& y1, double h, double& h_next) {
+    Vec f0;
     f_(y, f0, t);
     ++stats_->rhs_calls;
     return try_step(y, t, f0, y1, h, h_next);
   }
   /// The same with f0 = f(y, t) given.
-  bool try_step(const Vec4& y, double t, const Vec4& f0, Vec4& y1, double h, double& h_next) {
+  bool try_step(const Vec& y, double t, const Vec& f0, Vec& y1, double h, double& h_next) {
     const double fac1 = u1 / h, alphn = alpha / h, betan = beta / h;
-    Vec4 inv_scal; // 1 / (atol + rtol |y|)
-    for (int i = 0; i < 4; ++i) inv_scal[i] = 1.0 / (atol_ + rtol_ * std::abs(y[i]));
+    Vec inv_scal; // 1 / (atol + rtol |y|)
+    for (int i = 0; i < N; ++i) inv_scal[i] = 1.0 / (atol_ + rtol_ * std::abs(y[i]));
 
     // Starting values: the collocation polynomial of the previous step, else zero.
-    Vec4 z1{}, z2{}, z3{}, w1{}, w2{}, w3{}; // Z (stage increments) and W = T^-1 Z
+    Vec z1{}, z2{}, z3{}, w1{}, w2{}, w3{}; // Z (stage increments) and W = T^-1 Z
     const bool predicted = have_cont_ && t == t_cont_;
     if (predicted) {
       const double c3q = h / h_cont_, c1q = c1 * c3q, c2q = c2 * c3q;
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < N; ++i) {
         const double k1 = cont_[1][i], k2 = cont_[2][i], k3 = cont_[3][i];
         z1[i] = c1q * (k1 + (c1q - c2m1) * (k2 + (c1q - c1m1) * k3));
         z2[i] = c2q * (k1 + (c2q - c2m1) * (k2 + (c2q - c1m1) * k3));
@@ -226,16 +233,16 @@ public:
     // start: the simplified Newton iteration contracts with the distance between the Jacobian
     // used and the stages' ones, and a slide's friction direction turns along the step.
     if (!(reuse_ && h == h_lu_)) {
-      Mat4 J;
+      Mat J;
       if (predicted) {
-        Vec4 y2;
-        for (int i = 0; i < 4; ++i) y2[i] = y[i] + z2[i];
+        Vec y2;
+        for (int i = 0; i < N; ++i) y2[i] = y[i] + z2[i];
         jac_(y2, t + c2 * h, h, f0, J);
       } else {
         jac_(y, t, h, f0, J);
       }
       ++stats_->decompositions;
-      second_order_ = SecondOrderSolve<double>::applies(J);
+      if constexpr (N == 4) second_order_ = SecondOrderSolve<double>::applies(J);
       if (!factor(J, fac1, Cx(alphn, betan))) {
         reuse_ = false;
         h_next = 0.5 * h;
@@ -254,18 +261,18 @@ public:
         h_next = 0.5 * h;
         return fail();
       }
-      Vec4 a1, a2, a3, x;
-      for (int i = 0; i < 4; ++i) x[i] = y[i] + z1[i];
+      Vec a1, a2, a3, x;
+      for (int i = 0; i < N; ++i) x[i] = y[i] + z1[i];
       f_(x, a1, t + c1 * h);
-      for (int i = 0; i < 4; ++i) x[i] = y[i] + z2[i];
+      for (int i = 0; i < N; ++i) x[i] = y[i] + z2[i];
       f_(x, a2, t + c2 * h);
-      for (int i = 0; i < 4; ++i) x[i] = y[i] + z3[i];
+      for (int i = 0; i < N; ++i) x[i] = y[i] + z3[i];
       f_(x, a3, t + h);
       stats_->rhs_calls += 3;
       ++stats_->newton_iterations;
-      double r1[4];
-      Cx r2[4];
-      for (int i = 0; i < 4; ++i) {
+      double r1[N];
+      Cx r2[N];
+      for (int i = 0; i < N; ++i) {
         const double b1 = ti11 * a1[i] + ti12 * a2[i] + ti13 * a3[i];
         const double b2 = ti21 * a1[i] + ti22 * a2[i] + ti23 * a3[i];
         const double b3 = ti31 * a1[i] + ti32 * a2[i] + ti33 * a3[i];
@@ -276,12 +283,12 @@ public:
       solve(r2);
       ++newt;
       double dyno = 0.0;
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < N; ++i) {
         const double n1 = r1[i] * inv_scal[i], n2 = r2[i].re * inv_scal[i],
                      n3 = r2[i].im * inv_scal[i];
         dyno += n1 * n1 + n2 * n2 + n3 * n3;
       }
-      dyno = std::sqrt(dyno / 12.0);
+      dyno = std::sqrt(dyno / (3.0 * N));
       if (newt > 1 && newt < max_newton) {
         const double thq = dyno / dynold;
         theta = newt == 2 ? thq : std::sqrt(thq * thqold);
@@ -300,7 +307,7 @@ public:
         }
       }
       dynold = std::max(dyno, eps);
-      for (int i = 0; i < 4; ++i) {
+      for (int i = 0; i < N; ++i) {
         w1[i] += r1[i];
         w2[i] += r2[i].re;
         w3[i] += r2[i].im;
@@ -317,20 +324,20 @@ public:
     faccon_ = faccon;
 
     // The error estimate (ESTRAD), refined with one more f evaluation after a rejection.
-    double e[4];
-    Vec4 g;
-    for (int i = 0; i < 4; ++i) {
+    double e[N];
+    Vec g;
+    for (int i = 0; i < N; ++i) {
       g[i] = (d1 * z1[i] + d2 * z2[i] + d3 * z3[i]) / h;
       e[i] = g[i] + f0[i];
     }
     solve(e);
     double err = scaled_norm(e, inv_scal);
     if (err >= 1.0 && (first_ || reject_)) {
-      Vec4 x, fx;
-      for (int i = 0; i < 4; ++i) x[i] = y[i] + e[i];
+      Vec x, fx;
+      for (int i = 0; i < N; ++i) x[i] = y[i] + e[i];
       f_(x, fx, t);
       ++stats_->rhs_calls;
-      for (int i = 0; i < 4; ++i) e[i] = fx[i] + g[i];
+      for (int i = 0; i < N; ++i) e[i] = fx[i] + g[i];
       solve(e);
       err = scaled_norm(e, inv_scal);
     }
@@ -354,7 +361,7 @@ public:
     first_ = false;
     reject_ = false;
     // y1 and the collocation polynomial (the next step's predictor)
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < N; ++i) {
       y1[i] = y[i] + z3[i];
       cont_[1][i] = (z2[i] - z3[i]) / c2m1;
       const double ak = (z1[i] - z2[i]) / c1mc2;
@@ -378,21 +385,30 @@ public:
 
 private:
   // The real matrix fac1 I - J and the complex (alphn + i betan) I - J, factored.
-  bool factor(const Mat4& J, double fac1, Cx g2) {
-    if (second_order_) return s1_.factor(fac1, J) && s2_.factor(g2, J);
+  bool factor(const Mat& J, double fac1, Cx g2) {
+    if constexpr (N == 4)
+      if (second_order_) return s1_.factor(fac1, J) && s2_.factor(g2, J);
     return e1_.factor(fac1, J) && e2_.factor(g2, J);
   }
-  void solve(double b[4]) const { second_order_ ? s1_.solve(b) : e1_.solve(b); }
-  void solve(Cx b[4]) const { second_order_ ? s2_.solve(b) : e2_.solve(b); }
+  void solve(double b[N]) const {
+    if constexpr (N == 4)
+      if (second_order_) return s1_.solve(b);
+    e1_.solve(b);
+  }
+  void solve(Cx b[N]) const {
+    if constexpr (N == 4)
+      if (second_order_) return s2_.solve(b);
+    e2_.solve(b);
+  }
 
   bool fail() {
     reject_ = true;
     return false;
   }
-  static double scaled_norm(const double e[4], const Vec4& inv_scal) {
+  static double scaled_norm(const double e[N], const Vec& inv_scal) {
     double s = 0.0;
-    for (int i = 0; i < 4; ++i) s += (e[i] * inv_scal[i]) * (e[i] * inv_scal[i]);
-    return std::max(std::sqrt(s / 4.0), 1e-10);
+    for (int i = 0; i < N; ++i) s += (e[i] * inv_scal[i]) * (e[i] * inv_scal[i]);
+    return std::max(std::sqrt(s / N), 1e-10);
   }
 
   static constexpr double eps = 2.220446049250313e-16;
@@ -431,9 +447,9 @@ private:
   double h_acc_ = 0.0, erracc_ = 0.01;
   bool have_cont_ = false;
   double t_cont_ = 0.0, h_cont_ = 1.0;
-  Vec4 cont_[4]{};
-  Lu4<double> e1_;
-  Lu4<Cx> e2_;
+  Vec cont_[4]{}; // (index 1 ... 3: the collocation polynomial)
+  LuN<double, N> e1_;
+  LuN<Cx, N> e2_;
   SecondOrderSolve<double> s1_;
   SecondOrderSolve<Cx> s2_;
   bool second_order_ = false;
