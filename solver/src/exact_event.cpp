@@ -283,13 +283,18 @@ struct SlipSystem {
   const Scene* scene;
   std::int64_t* calls;
   Vec2 v_ref;
+  /// A straight step's friction direction (zero: none): see EventSolver::slide.
+  Vec2 frozen{};
   void operator()(const State& s, State& ds, double t) const {
     ++*calls;
     const Vec2 v = velocity(s);
     const Vec2 F_in = exact::input_force(scene->system, forcing(t), position(s), v);
     const double sp = norm(v);
-    Vec2 e = sp > 0.0 ? v / sp : exact::unit_or_zero(F_in);
-    if (dot(v, v_ref) < 0.0) e = -e;
+    Vec2 e = frozen;
+    if (e.x == 0.0 && e.y == 0.0) {
+      e = sp > 0.0 ? v / sp : exact::unit_or_zero(F_in);
+      if (dot(v, v_ref) < 0.0) e = -e;
+    }
     const Vec2 a = F_in - scene->system.mu_k * e;
     ds = {v.x, v.y, a.x, a.y};
   }
@@ -357,6 +362,40 @@ struct ApproachSystem {
   }
 };
 
+/// The Jacobian of ApproachSystem (u = (t - t_base, q, v), f = (|v|, |v| v, |v| F_in - mu_k v)):
+/// smooth in sigma, no 1/|v| (the friction direction's relaxation is the linear -mu_k v), for
+/// the implicit sigma steps where that relaxation (rate mu_k) is much faster than the approach
+/// (rate mu_k - F_in.e).
+struct ApproachJacobian {
+  const ApproachSystem* f;
+  void operator()(const State5& u, double /*sigma*/, double /*h*/, const State5& /*du*/,
+                  detail::MatN<5>& J) const {
+    const Scene& sc = *f->scene;
+    const Vec2 q{u[1], u[2]}, v{u[3], u[4]};
+    const double t = f->t_base + u[0];
+    const Vec2 F_in = exact::input_force(sc.system, sc.forcing.value(t), q, v);
+    const Vec2 dF = sc.forcing.rate(t);
+    const double sp = norm(v);
+    const Vec2 e = sp > 0.0 ? v / sp : Vec2{};
+    const double mu = sc.system.mu_k;
+    J = {};
+    J[0][3] = e.x;
+    J[0][4] = e.y;
+    J[1][3] = v.x * e.x + sp;
+    J[1][4] = v.x * e.y;
+    J[2][3] = v.y * e.x;
+    J[2][4] = v.y * e.y + sp;
+    J[3][0] = sp * dF.x;
+    J[3][1] = -sp;
+    J[3][3] = F_in.x * e.x - sp * sc.system.xi_x - mu;
+    J[3][4] = F_in.x * e.y;
+    J[4][0] = sp * dF.y;
+    J[4][2] = -sp;
+    J[4][3] = F_in.y * e.x;
+    J[4][4] = F_in.y * e.y - sp * sc.system.xi_y - mu;
+  }
+};
+
 bool finite(const State& s) {
   return std::all_of(s.begin(), s.end(), [](double a) { return std::isfinite(a); });
 }
@@ -383,8 +422,10 @@ enum class SlideEnd { end, stop, failed };
 /// The event-driven solver: a slide is a sequence of controlled Runge-Kutta-Fehlberg 7(8) steps
 /// in t, Radau IIA steps where the friction direction's relaxation makes it stiff; a turning
 /// stop is approached by Radau steps in t (the tail) and extrapolated once that is accurate to
-/// the tolerance, or, when those steps fail, in the sigma form (ApproachSystem) until the speed
-/// vanishes or grows again; a straight stop is a root; a stick phase is a breakaway search.
+/// the tolerance, or, when those steps fail, in the sigma form (ApproachSystem: rkf78 steps, or
+/// Radau IIA steps where the approach is stiff in sigma) until the speed vanishes or grows
+/// again; a straight stop is a root (a straight motion's steps hold the friction direction on
+/// its line); a stick phase is a breakaway search.
 class EventSolver {
 public:
   EventSolver(const Scene& scene, const SolveOptions& options, exact::EventDiagnostics* diag)
@@ -518,15 +559,19 @@ private:
     detail::Radau5<decltype(rhs), decltype(jac)> radau(rhs, jac, rtol_, atol_, radau_stats);
     bool last_stiff = false; // the last accepted step was a Radau step
     int tail_rejects = 0;    // rejected Radau steps of the approach tail
+    bool unfreeze = false;   // the last straight step left the line: the next one is not
+    Vec2 line{};             // the direction of the last straight step (zero: none)
     v_peak_ = norm(velocity(x));
     while (t < t_end_) {
       const Vec2 v0 = velocity(x);
       const double sp = norm(v0);
       v_peak_ = std::max(v_peak_, sp);
       sys.v_ref = sp > 0.0 ? v0 : e0;
+      // On a straight motion its line (below) is the direction: v/|v| is round-off across it.
+      sys.frozen = line;
       State a0;
       sys(x, a0, t);
-      const Vec2 e = direction_of(v0, e0);
+      const Vec2 e = line.x != 0.0 || line.y != 0.0 ? line : direction_of(v0, e0);
       last_direction_ = e;
       const Vec2 acc{a0[ivx], a0[ivy]};
       const double sdot = dot(acc, e);
@@ -579,6 +624,27 @@ private:
       const bool stiff_step =
           in_tail ||
           (sp == 0.0 ? turning_start : !straight_now && sc.system.mu_k * dt > stiff * sp);
+      // A straight step: v along F_in and F_in not turning (to round-off) at the step start. Its
+      // friction direction is held at e (the law itself while the motion stays on the line):
+      // taken as v/|v|, the round-off across the line would be a perpendicular mode relaxing at
+      // mu_k/|v|, which explicit steps amplify once mu_k dt >> |v| (a start at |F_in| = mu_s
+      // just above mu_k: 25 rejected steps down to dt = 5e-13 from rest, then spurious
+      // reversals 2.7e-9 apart). Checked at the step end: a step that left the line is redone
+      // without it.
+      const Vec2 dF_in = dF - v0 - Vec2{sc.system.xi_x * acc.x, sc.system.xi_y * acc.y};
+      const bool straight_step =
+          !stiff_step && !unfreeze &&
+          (sp == 0.0 ? true
+                     : straight_now && std::abs(cross(e, dF_in)) <=
+                                           straight * (norm(dF) + sp +
+                                                       std::max(sc.system.xi_x, sc.system.xi_y) *
+                                                           (norm(acc) + norm(F_now))));
+      if (!straight_step && (line.x != 0.0 || line.y != 0.0)) {
+        sys.frozen = line = {};
+        sys(x, a0, t); // (a0 of the law itself)
+      }
+      sys.frozen = straight_step ? e : Vec2{};
+      unfreeze = false;
       bool to_end = dt == t_end_ - t;
       odeint::controlled_step_result res;
       bool on_grid = false; // the stiff step was shortened to end on an output time
@@ -619,6 +685,17 @@ private:
         rec_.fail(Status::non_finite, "non-finite state at t = " + std::to_string(t1));
         return SlideEnd::failed;
       }
+      if (straight_step) {
+        const Vec2 v1 = velocity(x1);
+        const Vec2 F1 = exact::input_force(sc.system, sc.forcing.value(t1), position(x1), v1);
+        if (std::abs(cross(sys.frozen, F1)) > straight_check * norm(F1)) {
+          ++sol_.stats.rejected;
+          unfreeze = true;
+          line = {};
+          continue;
+        }
+      }
+      line = straight_step ? sys.frozen : Vec2{};
       // The signed surrogate v(t1).v_ref: a strict sign change means the step crossed a stop
       // (or turned by more than 90 degrees). Locate the root of v(tau).v_ref on the fresh single
       // step of length tau from (x, t) (TOMS 748, to ~1e-15 in tau); a stop if |v| there is at
@@ -713,6 +790,15 @@ private:
         odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>(
             atol_, rtol_, 1.0, 1.0));
     odeint::runge_kutta_fehlberg78<State5> single;
+    // The implicit sigma steps (Radau IIA, radau5.hpp, on the 5-D system): one stepper for the
+    // approach, a second one, fresh each time, for the single steps that land on t_end.
+    const auto rhs5 = [&sys](const State5& y, State5& dy, double s) { sys(y, dy, s); };
+    const auto jac5 = [&sys](const State5& y, double s, double h, const State5& dy,
+                             detail::MatN<5>& J) { ApproachJacobian{&sys}(y, s, h, dy, J); };
+    detail::RadauStats radau_stats;
+    detail::Radau5<decltype(rhs5), decltype(jac5), 5> radau(rhs5, jac5, rtol_, atol_, radau_stats);
+    auto radau_single = radau;
+    bool last_implicit = false;
     State5 u{0.0, x[ix], x[iy], x[ivx], x[ivy]};
     double sigma = 0.0;
     double dsigma = std::min(dt_, h_out_) / norm(velocity(x));
@@ -728,9 +814,30 @@ private:
     while (true) {
       const double sp = std::hypot(u[3], u[4]);
       dsigma = std::min(dsigma, h_out_ / sp); // output spacing: dt = |v| dsigma <= h_out
+      State5 f0;                              // f(u): both steppers' first stage
+      sys(u, f0, sigma);
+      // Implicit steps where the approach is stiff in sigma: the friction direction relaxes at
+      // the rate mu_k per unit sigma, the speed falls at rate = mu_k - F_in.e = -(dv/dsigma .
+      // v)/|v|^2, and explicit steps are held to ~ 4/mu_k by stability while the approach takes
+      // ~ ln(|v|/|v|_stop)/rate: 4e6 rkf78 steps at rate = 1e-6 mu_k (forcing just above
+      // breakaway, mu_s ~ mu_k: the deceleration ~ mu_k (mu_s/mu_k - 1) ... ). Radau IIA is
+      // L-stable and its Newton iteration meets a smooth Jacobian here (no 1/|v|).
+      const double rate0 = -(f0[3] * u[3] + f0[4] * u[4]) / (sp * sp);
+      const bool implicit = sc.system.mu_k > sigma_stiff * std::abs(rate0);
       State5 u1;
       double s1 = sigma, ds = dsigma;
-      const auto res = stepper.try_step(sys, u, s1, u1, ds);
+      odeint::controlled_step_result res;
+      if (implicit) {
+        if (!last_implicit) radau.reset();
+        double h_next = ds;
+        const bool ok = radau.try_step(u, sigma, f0, u1, ds, h_next);
+        if (ok) s1 = sigma + ds;
+        ds = h_next;
+        res = ok ? odeint::success : odeint::fail;
+      } else {
+        res = stepper.try_step(sys, u, f0, s1, u1, ds);
+      }
+      if (res == odeint::success) last_implicit = implicit;
       if (res == odeint::fail) {
         ++sol_.stats.rejected;
         dsigma = ds;
@@ -748,14 +855,28 @@ private:
       }
       if (sys.t_base + u1[0] >= t_end_) { // the run ends inside this step: land on t_end
         const double target = t_end_ - sys.t_base;
+        bool single_failed = false;
+        const auto step_of = [&](double d, State5& w) {
+          if (!implicit) return single.do_step(sys, u, f0, sigma, w, d);
+          double hn = d;
+          radau_single.reset();
+          if (!radau_single.try_step(u, sigma, f0, w, d, hn)) single_failed = true;
+        };
         const auto g = [&](double d) {
           State5 w;
-          single.do_step(sys, u, sigma, w, d);
-          return w[0] - target;
+          step_of(d, w);
+          return single_failed ? 1.0 : w[0] - target; // (a failed step: a root to its left)
         };
         const double d = root_on(g, 0.0, s1 - sigma, u[0] - target, u1[0] - target);
-        single.do_step(sys, u, sigma, u1, d);
+        step_of(d, u1);
+        if (single_failed) { // (an implicit single step did not converge: a shorter step)
+          ++sol_.stats.rejected;
+          dsigma = 0.5 * (s1 - sigma);
+          if (underflow(t, dsigma * sp)) return SlideEnd::failed;
+          continue;
+        }
         if (!count_step(t_end_)) return SlideEnd::failed;
+        if (diag_) ++(implicit ? diag_->implicit_approach_steps : diag_->approach_steps);
         x = to_state(u1);
         t = t_end_;
         rec_.sample(Recorder::slip_sample(sc, t, x, direction_of(velocity(x), last_direction_)));
@@ -768,7 +889,7 @@ private:
         continue;
       }
       if (!count_step(sys.t_base + u1[0])) return SlideEnd::failed;
-      if (diag_) ++diag_->approach_steps;
+      if (diag_) ++(implicit ? diag_->implicit_approach_steps : diag_->approach_steps);
       u = u1;
       sigma = s1;
       dsigma = ds;
@@ -799,6 +920,7 @@ private:
   }
 
   static constexpr double approach_factor = 4.0;
+  static constexpr double sigma_stiff = 50.0;
   // The tail's Radau steps: at most 0.3 of the predicted time to the stop, so that the friction
   // relaxation rate mu_k/|v| changes within a step by at most 1/0.7 (its simplified Newton
   // iteration uses one Jacobian); 0.2 and 0.5 measured within 2 % in f calls on Figs. 6, 7-left.
@@ -821,7 +943,8 @@ private:
   static constexpr double stop_check = 1e-6;        // |v| at a located root: a stop, not a turn
   static constexpr double stop_error_floor = 1e-14; // extrapolated stop: error bound at least
   static constexpr double stiff = 1.0;              // mu_k dt / |v| above this: Radau IIA
-  static constexpr double straight = 1e-13; // |sin(angle(v, F_in))| below: a straight motion
+  static constexpr double straight = 1e-13;       // |sin(angle(v, F_in))| below: a straight motion
+  static constexpr double straight_check = 1e-12; // ... and at a straight step's end
 
   const Scene& scene_;
   const SolveOptions& options_;

@@ -151,7 +151,8 @@ double forcing_curvature_bound(const Forcing&);
 /// steps of stiff slides and those of the approach tails in t.
 struct EventDiagnostics {
   std::int64_t approaches = 0;
-  std::int64_t approach_steps = 0;
+  std::int64_t approach_steps = 0;          ///< explicit (rkf78) steps in sigma
+  std::int64_t implicit_approach_steps = 0; ///< Radau IIA steps in sigma (a stiff approach)
   std::int64_t stops = 0;
   std::int64_t stiff_steps = 0; ///< Radau IIA steps (stiff slides: radau5.hpp)
   std::int64_t tail_steps = 0;  ///< Radau IIA steps of the approach to a turning stop, in t
