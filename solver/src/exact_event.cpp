@@ -213,9 +213,12 @@ std::optional<StopExtrapolation> extrapolate_stop(const Scene& scene, double t, 
   const double drift = norm(dF) + sp + xi * norm(a);
   StopExtrapolation r;
   r.rate = rate;
+  r.excess = nf - sy.mu_k;
+  r.drift = drift;
   r.tau = tau1;
-  r.error = std::max(turn + tau1 * tau1 * drift / rate,
-                     sp * w * tau1 * tau1 / 2.0 + drift * tau1 * tau1 * tau1 / 6.0);
+  r.error_t = turn + tau1 * tau1 * drift / rate;
+  r.error_q = sp * w * tau1 * tau1 / 2.0 + drift * tau1 * tau1 * tau1 / 6.0;
+  r.error = std::max(r.error_t, r.error_q);
   r.q_stop = position(x) + (0.5 * sp * tau1) * e;
   r.order = 1;
   if (scene.forcing.harmonic_only()) {
@@ -237,6 +240,8 @@ std::optional<StopExtrapolation> extrapolate_stop(const Scene& scene, double t, 
     if (tau2 > 0.0 && error2 < r.error) {
       r.tau = tau2;
       r.error = error2;
+      r.error_t = err_t;
+      r.error_q = err_q;
       // the distance along e: s tau - rate tau^2/2 - r1 tau^3/6
       r.q_stop =
           position(x) + (sp * tau2 - rate * tau2 * tau2 / 2.0 - r1 * tau2 * tau2 * tau2 / 6.0) * e;
@@ -589,7 +594,8 @@ private:
         const Vec2 F_in = acc + sc.system.mu_k * e;
         if (std::abs(cross(e, F_in)) > straight * norm(F_in)) {
           const auto stop = exact::extrapolate_stop(sc, t, x, curvature_bound_);
-          if (stop && (stop->error <= stop_error_ || sp <= stop_speed_limit()))
+          if (stop &&
+              (accurate(*stop) || (sp <= stop_speed_limit() && ends_within_tolerance(t, x))))
             return stop_at(*stop, x, t);
           if (stop && norm(F_in) > tail_p * stop->rate && tail_rejects < tail_budget) {
             tail_cap = tail_fraction * sp / -sdot;
@@ -763,9 +769,48 @@ private:
     return SlideEnd::end;
   }
 
-  // The speed at which an approach ends at its extrapolated stop whatever the estimate: round-off
-  // of the slide's peak speed, or 10 atol (see approach()).
+  // An extrapolated stop as accurate as the tolerance asks: its time and position errors within
+  // stop_error_ (atol, at least 1e-14), and a stop the law allows. A turning stop ends with v
+  // along F_in and |F_in| < mu_k (docs/physics.md, the exact law: in 2-D the speed reaches 0 in
+  // finite time only there, or in a straight motion, which is located as a root instead), so
+  // |F_in| may exceed mu_k at most by what it changes in the remaining tau, drift tau. Beyond
+  // that the direction the estimate rests on is not the motion's: at speeds below atol it is
+  // noise of the integration (after a breakaway at forcing 1e-9 above mu_s = (1 + 1e-9) mu_k,
+  // rtol 1e-8: a spurious reversal at t = 5.8e-5 with |F_in| - mu_k = 6e-10).
+  bool accurate(const exact::StopExtrapolation& stop) const {
+    return stop.error_t <= stop_error_ && stop.error_q <= stop_error_ &&
+           stop.excess < stop.drift * stop.tau;
+  }
+
+  // The speed below which an approach ends at its extrapolated stop whatever the estimate, when
+  // the slide provably ends within the tolerance (ends_within_tolerance): round-off of the
+  // slide's peak speed, or 10 atol (see approach()).
   double stop_speed_limit() const { return std::max(stop_speed * v_peak_, 10.0 * atol_); }
+
+  // A slide at (t, x) that provably ends within the tolerance. With s = |v|, m = mu_k - |F_in|
+  // and D a bound of |d|F_in|/dt| over the rest of the slide, d|v|/dt = F_in.e - mu_k <=
+  // |F_in(t')| - mu_k <= -m + D (t' - t), so |v(t')| <= s - m tau + D tau^2/2 reaches 0 before
+  // tau_z = 2 s/m when m^2 >= 2 D s: the slide stops within tau_z whatever its direction (at
+  // speeds ~ atol the direction of v is noise of the integration), having moved at most
+  // s tau_z = 2 s^2/m, which must be within stop_error_. Its extrapolated stop time is then
+  // within tau_z = 2 s/m (<= 20 atol/m at s <= 10 atol) of the truth: no more than a velocity
+  // error of 10 atol, which the tolerance admits, moves the stop by. D = |F'(t)| + tau_z
+  // |F''|_max + s + xi (|F_in| + mu_k) (F_in' = F' - v - Xi a, |a| <= |F_in| + mu_k). Where
+  // |F_in| >= mu_k the speed may grow again and the integration goes on: after a breakaway at
+  // forcing 1e-9 above mu_s = (1 + 1e-9) mu_k the speed stays below atol for ~1e-5 of time, and
+  // stopping there at 10 atol made a spurious reversal at t = 5e-6.
+  bool ends_within_tolerance(double t, const State& x) const {
+    const System& sy = scene_.system;
+    const Vec2 v = velocity(x);
+    const double s = norm(v);
+    const Vec2 F_in = exact::input_force(sy, scene_.forcing.value(t), position(x), v);
+    const double m = sy.mu_k - norm(F_in);
+    if (!(m > 0.0)) return false;
+    const double tau_z = 2.0 * s / m;
+    const double D = norm(scene_.forcing.rate(t)) + curvature_bound_ * tau_z + s +
+                     std::max(sy.xi_x, sy.xi_y) * (norm(F_in) + sy.mu_k);
+    return m * m >= 2.0 * D * s && s * tau_z <= stop_error_;
+  }
 
   // The end of a slide at an extrapolated stop from (x, t): the stop, or the end of the run
   // when that comes first (x then stays the moving state).
@@ -802,9 +847,10 @@ private:
     State5 u{0.0, x[ix], x[iy], x[ivx], x[ivy]};
     double sigma = 0.0;
     double dsigma = std::min(dt_, h_out_) / norm(velocity(x));
-    // Declare the stop at round-off of the speed scale, or once |v| is within 10 atol: below
-    // that the integration no longer resolves the velocity, its direction is noise (sin^2 of the
-    // angle to F_in stays O(1e-2)) and the time-error test below can never pass (at rtol 1e-6 an
+    // Declare the stop at round-off of the speed scale, or once |v| is within 10 atol, where the
+    // slide provably ends within the tolerance (ends_within_tolerance): below that the
+    // integration no longer resolves the velocity, its direction is noise (sin^2 of the angle to
+    // F_in stays O(1e-2)) and the time-error test below can never pass (at rtol 1e-6 an
     // approach on Fig. 6 took 2e7 steps without ending). The stop time is then |v|/rate ~ 10
     // atol/rate from the last step: as accurate as the tolerance asked for.
     const double s_stop = stop_speed_limit();
@@ -906,7 +952,7 @@ private:
       // tolerance asks (time and position errors <= atol, at least 1e-14), or at the stop speed.
       const auto stop =
           rate > 0.0 ? exact::extrapolate_stop(sc, t, x, curvature_bound_) : std::nullopt;
-      if (stop && (stop->error <= stop_error_ || sp1 <= s_stop)) {
+      if (stop && (accurate(*stop) || (sp1 <= s_stop && ends_within_tolerance(t, x)))) {
         if (stop->tau > 0.0) rec_.sample(Recorder::slip_sample(sc, t, x, e));
         return stop_at(*stop, x, t);
       }

@@ -130,11 +130,15 @@ inline Vec2 unit_or_zero(Vec2 a) {
 /// (|F_in| sin^2 of the angle), the rate's next derivative, and the iterate. Checked against an
 /// independent integration of the approach (tests/exact/turning_stop_test.cpp).
 struct StopExtrapolation {
-  double tau = 0.0;   ///< the time to the stop
-  Vec2 q_stop{};      ///< the stop position
-  double error = 0.0; ///< estimated bound of |t* error| and |q* error|
-  double rate = 0.0;  ///< mu_k - F_in.e > 0
-  int order = 1;      ///< 1 or 2
+  double tau = 0.0;     ///< the time to the stop
+  Vec2 q_stop{};        ///< the stop position
+  double error = 0.0;   ///< estimated bound of |t* error| and |q* error|: max(error_t, error_q)
+  double error_t = 0.0; ///< ... of |t* error|
+  double error_q = 0.0; ///< ... of |q* error|
+  double rate = 0.0;    ///< mu_k - F_in.e > 0
+  double excess = 0.0;  ///< |F_in| - mu_k at the state (< 0 where a turning stop can end)
+  double drift = 0.0;   ///< the bound of |d|F_in|/dt| (and of d rate/dt besides the turning) used
+  int order = 1;        ///< 1 or 2
 };
 /// nullopt when v = 0 or the speed is not falling (rate <= 0).
 std::optional<StopExtrapolation> extrapolate_stop(const Scene&, double t, const State& x);
