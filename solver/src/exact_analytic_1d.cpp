@@ -10,10 +10,13 @@
 // Stops are the roots of z'(t). s z' is scanned on the output grid t0 + k h, with a check of its
 // local minima (roots of z'') between grid points, and refined by Newton's method on the closed
 // forms of z' and z'' from the root of a quintic Hermite interpolant, ended by the Newton error
-// bound (stop_time). Before record_from, where no sample is built, the scan takes steps of 4 h
-// (1/16 of the shortest period) wherever positive_between() proves that s z' has no root in the
-// step; every other step is scanned on the output grid as before (see the comment there). On the
-// grid the closed form is carried from point to point by its exact one-step propagators.
+// bound (stop_time). The scan takes steps of 4 h (1/16 of the shortest period) wherever
+// positive_between() proves that s z' has no root in the step; every other step is scanned on
+// the output grid (see the comment there). On the grid the closed form is carried from point to
+// point by its exact one-step propagators. Output samples (where kept or streamed) are the
+// direct closed form at the grid points, their evaluations counted apart (Stats::output_calls):
+// the scan does not depend on what is recorded. (Before, the recorded window was scanned on the
+// output grid in the direct closed form.)
 // Breakaways are the roots of |G(t) - z_s| = mu_s: in closed form when G is one harmonic
 // (LineBreakaway), else by the sampled search find_breakaway.
 #include <algorithm>
@@ -520,12 +523,16 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
   double t = 0.0, z = dot(d, position(scene.start)), dz = dot(d, velocity(scene.start));
   double s = sgn(dz);
   bool stuck = false;
+  const auto done = [&]() -> Solution {
+    sol.final_state = state_of(z, dz);
+    return std::move(sol);
+  };
   if (dz == 0.0) { // at rest: stick, or break away at once along F_in
     const double F_in = line.G(0.0) - z;
     if (exact::stop_is_reversal({F_in, 0.0}, {line.dG(0.0), 0.0}, mu_s)) {
       s = sgn(F_in);
       if (!rec.event(EventKind::breakaway, stick_sample(0.0, z), slip_sample(0.0, z, 0.0, s)))
-        return sol;
+        return done();
     } else {
       stuck = true;
       rec.sample(stick_sample(0.0, z));
@@ -556,7 +563,7 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
       if (!event(
               EventKind::breakaway, t, z, [&] { return stick_sample(t, z); },
               [&] { return slip_sample(t, z, 0.0, s); }))
-        return sol;
+        return done();
       continue;
     }
     // A slide from (t, z, dz) with sgn z' = s: find the first root of z' by scanning s z' on the
@@ -585,11 +592,19 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
     bool slides_to_end = false;
     while (!stop && !slides_to_end) {
       const double bc = t + (grid.k() + coarse) * h;
-      if (bc < t_end && !rec.records(bc)) { // the whole step of 4 h
+      if (bc < t_end) { // the whole step of 4 h
         const Jet jb = grid.trial(coarse, line.coarse());
         ++sol.stats.rhs_calls;
         const double ub = s * jb.dz, cb = s * jb.ddz;
         if (positive_between(ua, ca, ub, cb, H, slide.bound3_until(bc))) {
+          if (rec.records(bc))
+            for (int i = 1; i <= coarse; ++i) { // the output grid in the step
+              const double tk = t + (grid.k() + i) * h;
+              if (!rec.records(tk)) continue;
+              const Jet jk = slide.at(tk, scratch.data());
+              ++sol.stats.output_calls;
+              rec.sample(slip_sample(tk, jk.z, jk.dz, s));
+            }
           grid.commit(coarse);
           a = bc;
           ua = ub;
@@ -601,7 +616,7 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
       for (int i = 0; i < coarse; ++i) { // output steps
         const double b = std::min(t + (grid.k() + 1) * h, t_end);
         const Jet jb = [&] {
-          if (b < t_end && !rec.records(b)) {
+          if (b < t_end) {
             const Jet j = grid.trial(1, line.fine());
             grid.commit(1);
             return j;
@@ -628,7 +643,11 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
             break;
           }
         }
-        if (b < t_end && rec.records(b)) rec.sample(slip_sample(b, jb.z, jb.dz, s));
+        if (b < t_end && rec.records(b)) { // (the direct closed form: output work)
+          const Jet jk = slide.at(b, scratch.data());
+          ++sol.stats.output_calls;
+          rec.sample(slip_sample(b, jk.z, jk.dz, s));
+        }
         a = b;
         ua = ub;
         ca = cb;
@@ -652,7 +671,7 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
     dz = 0.0;
     if (!std::isfinite(z)) {
       rec.fail(Status::non_finite, "non-finite position at t = " + std::to_string(t));
-      return sol;
+      return done();
     }
     const double F_in = stop->G - z; // G and G' in the closed form of the slide
     if (exact::stop_is_reversal({F_in, 0.0}, {stop->dG, 0.0}, mu_s)) {
@@ -661,17 +680,17 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
       if (!event(
               EventKind::reversal, t, z, [&] { return slip_sample(t, z, 0.0, s_before); },
               [&] { return slip_sample(t, z, 0.0, s); }))
-        return sol;
+        return done();
     } else {
       stuck = true;
       if (!event(
               EventKind::stop, t, z, [&] { return slip_sample(t, z, 0.0, s); },
               [&] { return stick_sample(t, z); }))
-        return sol;
+        return done();
     }
   }
   sol.t_end = t;
-  return sol;
+  return done();
 }
 
 } // namespace coulomb2d

@@ -137,6 +137,10 @@ Sample Recorder::stick_sample(const Scene& scene, double t, Vec2 q) {
 }
 
 void Recorder::sample(const Sample& s) {
+  if (sink_ && !(s.t < sink_t_)) { // (keep time order, as below)
+    (*sink_)(s);
+    sink_t_ = s.t;
+  }
   if (s.t < record_from_) return;
   if (!sol_.samples.empty() && s.t < sol_.samples.back().t) return; // keep time order
   sol_.samples.push_back(s);
@@ -149,7 +153,7 @@ bool Recorder::event(EventKind kind, const Sample& before, const Sample& after) 
 }
 
 bool Recorder::mark(EventKind kind, double t, Vec2 q) {
-  sol_.events.push_back({kind, t, q});
+  if (t >= record_from_) sol_.events.push_back({kind, t, q});
   ++sol_.stats.events;
   const Sample after{t, {}, {}, {}, 0.0, Mode::slip};
   if (ring_.size() < static_cast<std::size_t>(chatter_events) + 1) {
@@ -252,7 +256,9 @@ std::optional<StopExtrapolation> extrapolate_stop(const Scene& scene, double t, 
 }
 
 void Recorder::stick(double begin, double end, Vec2 q) {
-  if (end > begin) sol_.stick_intervals.push_back({begin, end, q});
+  if (!(end > begin)) return;
+  ++sol_.stats.stick_intervals;
+  if (end >= record_from_) sol_.stick_intervals.push_back({begin, end, q});
 }
 
 void Recorder::fail(Status status, std::string message) {
@@ -455,7 +461,7 @@ public:
         e0 = exact::unit_or_zero(F_in);
         if (!rec_.event(EventKind::breakaway, Recorder::stick_sample(scene_, 0.0, q),
                         Recorder::slip_sample(scene_, 0.0, x, e0)))
-          return finish(t);
+          return finish(t, x);
       } else {
         stuck = true;
         rec_.sample(Recorder::stick_sample(scene_, 0.0, q));
@@ -470,10 +476,9 @@ public:
         const auto tb = exact::find_breakaway(scene_.forcing, q, sys.mu_s, t, t_end_, h_out_,
                                               sol_.stats.rhs_calls);
         const double t_stop = tb.value_or(t_end_);
-        for (double k =
-                 std::max(std::floor(t / h_out_) + 1.0, std::ceil(options_.record_from / h_out_));
-             k * h_out_ < t_stop; k += 1.0)
-          rec_.sample(Recorder::stick_sample(scene_, k * h_out_, q));
+        if (rec_.records(t_stop))
+          for (double k = next_output(t); k * h_out_ < t_stop; k += 1.0)
+            rec_.sample(Recorder::stick_sample(scene_, k * h_out_, q));
         rec_.stick(t, t_stop, q);
         if (!tb) {
           rec_.sample(Recorder::stick_sample(scene_, t_end_, q));
@@ -485,11 +490,11 @@ public:
         stuck = false;
         if (!rec_.event(EventKind::breakaway, Recorder::stick_sample(scene_, t, q),
                         Recorder::slip_sample(scene_, t, x, e0)))
-          return finish(t);
+          return finish(t, x);
         continue;
       }
       const SlideEnd end = slide(x, t, e0);
-      if (end == SlideEnd::failed) return finish(t);
+      if (end == SlideEnd::failed) return finish(t, x);
       if (end == SlideEnd::end) break;
       // a stop at (t, q): stick, or an instant reversal along F_in
       const Vec2 q = position(x);
@@ -498,27 +503,56 @@ public:
       if (exact::stop_is_reversal(F_in, scene_.forcing.rate(t), sys.mu_s)) {
         e0 = exact::unit_or_zero(F_in);
         if (!rec_.event(EventKind::reversal, before, Recorder::slip_sample(scene_, t, x, e0)))
-          return finish(t);
+          return finish(t, x);
       } else {
         stuck = true;
         if (!rec_.event(EventKind::stop, before, Recorder::stick_sample(scene_, t, q)))
-          return finish(t);
+          return finish(t, x);
       }
     }
-    return finish(t);
+    return finish(t, x);
   }
 
 private:
-  Solution finish(double t) {
+  Solution finish(double t, const State& x) {
     sol_.t_end = t;
+    sol_.final_state = x;
     return std::move(sol_);
   }
 
-  // The index k of the first output time k h_out strictly after t and not before record_from.
+  // The first time a sample is kept or streamed: record_from, or 0 with a sink.
+  double output_from() const { return options_.sink ? 0.0 : options_.record_from; }
+
+  // The index k of the first output time k h_out strictly after t and not before output_from().
   double next_output(double t) const {
-    double k = std::max(std::floor(t / h_out_) + 1.0, std::ceil(options_.record_from / h_out_));
+    double k = std::max(std::floor(t / h_out_) + 1.0, std::ceil(output_from() / h_out_));
     while (k * h_out_ <= t) k += 1.0;
     return k;
+  }
+
+  // The state at tk inside an accepted stiff step from (x, t) (f(x, t) = a0): one fresh Radau
+  // step of length tk - t, or, where its Newton iteration does not converge, the steps its
+  // controller proposes from there (at most 64 attempts). False when tk is not reached.
+  template <class R>
+  static bool output_radau_step(R& radau, const State& x, double t, const State& a0, double tk,
+                                State& y) {
+    radau.reset();
+    State z = x;
+    double tz = t, h = tk - t;
+    for (int attempt = 0; attempt < 64 && tz < tk; ++attempt) {
+      const double hh = std::min(h, tk - tz);
+      State z1;
+      double h_next = hh;
+      const bool ok = tz == t ? radau.try_step(z, tz, a0, z1, hh, h_next)
+                              : radau.try_step(z, tz, z1, hh, h_next);
+      if (ok) {
+        z = z1;
+        tz = hh == tk - tz ? tk : tz + hh;
+      }
+      h = h_next;
+    }
+    y = z;
+    return tz >= tk;
   }
 
   bool count_step(double t) {
@@ -562,6 +596,15 @@ private:
     };
     detail::RadauStats radau_stats;
     detail::Radau5<decltype(rhs), decltype(jac)> radau(rhs, jac, rtol_, atol_, radau_stats);
+    // The output samples' copy of the system and its Radau stepper (their f calls counted in
+    // stats.output_calls: the computation's steps and counts do not see them).
+    SlipSystem out_sys{&sc, &sol_.stats.output_calls, e0};
+    const auto out_rhs = [&out_sys](const State& y, State& dy, double tt) { out_sys(y, dy, tt); };
+    const auto out_jac = [&out_sys](const State& y, double tt, double h, const State& dy,
+                                    detail::Mat4& J) { SlipJacobian{&out_sys}(y, tt, h, dy, J); };
+    detail::RadauStats out_stats;
+    detail::Radau5<decltype(out_rhs), decltype(out_jac)> out_radau(out_rhs, out_jac, rtol_, atol_,
+                                                                   out_stats);
     bool last_stiff = false; // the last accepted step was a Radau step
     int tail_rejects = 0;    // rejected Radau steps of the approach tail
     bool unfreeze = false;   // the last straight step left the line: the next one is not
@@ -653,7 +696,6 @@ private:
       unfreeze = false;
       bool to_end = dt == t_end_ - t;
       odeint::controlled_step_result res;
-      bool on_grid = false; // the stiff step was shortened to end on an output time
       if (stiff_step) {
         if (!last_stiff) radau.reset();
         // While the speed grows, at most growth_fraction |v|/(d|v|/dt) (the counterpart of the
@@ -663,17 +705,9 @@ private:
           dt = growth_fraction * sp / sdot;
           to_end = false;
         }
-        // In the recorded window a stiff step ends on the output grid (its collocation
-        // polynomial is only of order 3: no dense output at the tolerance).
-        const double t_grid = next_output(t) * h_out_;
-        if (rec_.records(t_grid) && t_grid < t + dt) {
-          dt = t_grid - t;
-          on_grid = true;
-          to_end = false;
-        }
         const double h = dt;
         const bool ok = radau.try_step(x, t, a0, x1, h, dt); // a0 = f(x, t)
-        if (ok) t1 = on_grid ? t_grid : t + h;
+        if (ok) t1 = t + h;
         res = ok ? odeint::success : odeint::fail;
         if (diag_ && ok) ++(in_tail ? diag_->tail_steps : diag_->stiff_steps);
       } else {
@@ -738,15 +772,25 @@ private:
         }
       }
       if (!count_step(t_stop.value_or(t1))) return SlideEnd::failed;
-      // output: the grid times inside the step from fresh single steps, then the step's end
-      // (only from record_from on: before it no sample is built)
+      // Output: the grid times inside the step from fresh single steps from its start (rkf78, or
+      // Radau IIA for a stiff step, on a copy of the system that counts its calls apart), then
+      // the step's end; only where a sample is kept or streamed. Recording never shortens a
+      // step: a stiff step once ended on the output grid in the recorded window (19.5 % more f
+      // calls, the final state moved 4.5e-14, with --out).
       const double t_last = t_stop.value_or(t1);
-      const double k0 = next_output(t);
-      for (double k = k0; !stiff_step && k * h_out_ < t_last; k += 1.0) { // (stiff steps: on_grid)
-        const double tk = k * h_out_;
-        State y;
-        single.do_step(sys, x, a0, t, y, tk - t); // a0 = f(x, t)
-        rec_.sample(Recorder::slip_sample(sc, tk, y, direction_of(velocity(y), e0)));
+      if (rec_.records(t_last) && next_output(t) * h_out_ < t_last) {
+        out_sys.v_ref = sys.v_ref;
+        out_sys.frozen = sys.frozen;
+        for (double k = next_output(t); k * h_out_ < t_last; k += 1.0) {
+          const double tk = k * h_out_;
+          State y;
+          if (!stiff_step) {
+            single.do_step(out_sys, x, a0, t, y, tk - t); // a0 = f(x, t)
+          } else if (!output_radau_step(out_radau, x, t, a0, tk, y)) {
+            continue; // (no converged step to tk: this grid time has no sample)
+          }
+          rec_.sample(Recorder::slip_sample(sc, tk, y, direction_of(velocity(y), e0)));
+        }
       }
       if (t_stop) {
         if (*t_stop >= t_end_) { // (only when the stop falls within round-off of t_end)
@@ -787,28 +831,28 @@ private:
   // slide's peak speed, or 10 atol (see approach()).
   double stop_speed_limit() const { return std::max(stop_speed * v_peak_, 10.0 * atol_); }
 
-  // A slide at (t, x) that provably ends within the tolerance. With s = |v|, m = mu_k - |F_in|
-  // and D a bound of |d|F_in|/dt| over the rest of the slide, d|v|/dt = F_in.e - mu_k <=
-  // |F_in(t')| - mu_k <= -m + D (t' - t), so |v(t')| <= s - m tau + D tau^2/2 reaches 0 before
-  // tau_z = 2 s/m when m^2 >= 2 D s: the slide stops within tau_z whatever its direction (at
-  // speeds ~ atol the direction of v is noise of the integration), having moved at most
-  // s tau_z = 2 s^2/m, which must be within stop_error_. Its extrapolated stop time is then
-  // within tau_z = 2 s/m (<= 20 atol/m at s <= 10 atol) of the truth: no more than a velocity
-  // error of 10 atol, which the tolerance admits, moves the stop by. D = |F'(t)| + tau_z
-  // |F''|_max + s + xi (|F_in| + mu_k) (F_in' = F' - v - Xi a, |a| <= |F_in| + mu_k). Where
-  // |F_in| >= mu_k the speed may grow again and the integration goes on: after a breakaway at
-  // forcing 1e-9 above mu_s = (1 + 1e-9) mu_k the speed stays below atol for ~1e-5 of time, and
-  // stopping there at 10 atol made a spurious reversal at t = 5e-6.
+  // A slide at (t, x) that provably ends within the tolerance. With s = |v| and
+  // m = mu_k - |F_in|: while |v| <= s, F_in = F - q - Xi v changes in tau by at most
+  // |F'| tau + K tau^2/2 + s tau + 2 xi s (K = |F''|_max, forcing_curvature_bound; |q'| <= s;
+  // |v(t') - v(t)| <= 2 s), so d|v|/dt = F_in.e - mu_k <= |F_in(t')| - mu_k <= -m' + D tau with
+  // m' = m - 2 xi s and D = |F'| + s + K tau_z/2. Then |v| <= s - m' tau + D tau^2/2, which
+  // reaches 0 before tau_z = 2 s/m' when m'^2 >= 2 D s: the slide stops within tau_z whatever
+  // its direction (at speeds ~ atol the direction of v is noise of the integration), having
+  // moved at most s tau_z = 2 s^2/m', which must be within stop_error_. Its extrapolated stop
+  // time is then within tau_z (<= 20 atol/m' at s <= 10 atol) of the truth: no more than a
+  // velocity error of 10 atol, which the tolerance admits, moves the stop by. Where |F_in| >=
+  // mu_k the speed may grow again and the integration goes on: after a breakaway at forcing
+  // 1e-9 above mu_s = (1 + 1e-9) mu_k the speed stays below atol for ~1e-5 of time, and stopping
+  // there at 10 atol made a spurious reversal at t = 5e-6.
   bool ends_within_tolerance(double t, const State& x) const {
     const System& sy = scene_.system;
     const Vec2 v = velocity(x);
     const double s = norm(v);
     const Vec2 F_in = exact::input_force(sy, scene_.forcing.value(t), position(x), v);
-    const double m = sy.mu_k - norm(F_in);
+    const double m = sy.mu_k - norm(F_in) - 2.0 * std::max(sy.xi_x, sy.xi_y) * s;
     if (!(m > 0.0)) return false;
     const double tau_z = 2.0 * s / m;
-    const double D = norm(scene_.forcing.rate(t)) + curvature_bound_ * tau_z + s +
-                     std::max(sy.xi_x, sy.xi_y) * (norm(F_in) + sy.mu_k);
+    const double D = norm(scene_.forcing.rate(t)) + s + 0.5 * curvature_bound_ * tau_z;
     return m * m >= 2.0 * D * s && s * tau_z <= stop_error_;
   }
 

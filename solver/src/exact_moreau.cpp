@@ -77,6 +77,7 @@ Solution solve_exact_moreau(const Scene& scene, const SolveOptions& options) {
   };
   Vec2 q = position(scene.start), v = velocity(scene.start);
   double t = 0.0;
+  sol.final_state = scene.start;
   rec.sample(sample_of(0.0, q, v));
   double stick_begin = norm(v) == 0.0 ? 0.0 : -1.0; // < 0: not at rest
   Vec2 F0 = scene.forcing.value(0.0);
@@ -118,6 +119,7 @@ Solution solve_exact_moreau(const Scene& scene, const SolveOptions& options) {
   }
   if (stick_begin >= 0.0) rec.stick(stick_begin, t, q);
   sol.t_end = t;
+  sol.final_state = make_state(q, v);
   return sol;
 }
 

@@ -31,9 +31,11 @@ public:
       return false;
     }
     solution.t_end = t;
+    if (options_.sink) options_.sink(sample(t, s)); // every accepted step, from t = 0
     if (t >= solution.t_begin) {
-      if (solution.samples.empty() && t > solution.t_begin && have_last_) push(last_t_, last_);
-      push(t, s);
+      if (solution.samples.empty() && t > solution.t_begin && have_last_)
+        solution.samples.push_back(sample(last_t_, last_));
+      solution.samples.push_back(sample(t, s));
     }
     last_t_ = t;
     last_ = s;
@@ -53,6 +55,7 @@ public:
   /// The solution, its recorded range starting at its first sample.
   Solution finish() {
     if (!solution.samples.empty()) solution.t_begin = solution.samples.front().t;
+    solution.final_state = last_;
     return std::move(solution);
   }
 
@@ -68,7 +71,7 @@ public:
   long long max_steps;
 
 private:
-  void push(double t, const State& s) {
+  Sample sample(double t, const State& s) const {
     const XiaForces f = system.forces(t, s);
     Sample x;
     x.t = t;
@@ -77,7 +80,7 @@ private:
     x.friction = f.friction;
     x.theta = f.theta ? *f.theta : std::nan("");
     x.mode = (f.stuck_branch || f.stick_eq30) ? Mode::stick : Mode::slip;
-    solution.samples.push_back(x);
+    return x;
   }
 
   const SolveOptions& options_;

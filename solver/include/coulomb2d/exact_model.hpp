@@ -6,6 +6,7 @@
 // Light on purpose: the root finders and integrators stay in the solvers' .cpp files.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -76,8 +77,9 @@ private:
   double beta_ = 0.0, Omega_ = 0.0, phi_ = 0.0; // G(t) = beta cos(Omega t + phi), beta > 0
 };
 
-/// Fills a Solution: samples (from SolveOptions::record_from on), events with the two samples
-/// before and after, stick intervals, and the chatter guard.
+/// Fills a Solution: samples (from SolveOptions::record_from on; all of them to
+/// SolveOptions::sink when set), events with the two samples before and after, stick intervals
+/// (stored from record_from on, all counted), and the chatter guard.
 class Recorder {
 public:
   /// Events more than `chatter_events` within `chatter_span` of time: chattering.
@@ -87,7 +89,7 @@ public:
   static constexpr std::int64_t event_budget = 50'000'000;
 
   Recorder(Solution& sol, const SolveOptions& options)
-      : sol_(sol), record_from_(options.record_from) {}
+      : sol_(sol), record_from_(options.record_from), sink_(options.sink ? &options.sink : nullptr) {}
 
   /// The sample of a sliding state: friction mu_k e with e = v/|v| (or F_in/|F_in| at v = 0).
   static Sample slip_sample(const Scene&, double t, const State& s, Vec2 direction);
@@ -95,21 +97,25 @@ public:
   static Sample stick_sample(const Scene&, double t, Vec2 q);
 
   void sample(const Sample& s);
-  /// True when a sample at t would be kept (t >= record_from): solvers build a sample only then,
-  /// so that the part of a run before record_from costs no output work.
-  bool records(double t) const { return t >= record_from_; }
-  /// Records an event (always) and its before/after samples (from record_from on). Returns false
-  /// when the chatter guard or the event budget fired: the solution's status is then set.
+  /// True when a sample at t would be kept (t >= record_from) or streamed (a sink is set):
+  /// solvers build a sample only then, so that the part of a run before record_from costs no
+  /// output work. Never used to decide how to compute (recording does not change the steps).
+  bool records(double t) const { return sink_ || t >= record_from_; }
+  /// Records an event and its before/after samples. Returns false when the chatter guard or the
+  /// event budget fired: the solution's status is then set.
   bool event(EventKind kind, const Sample& before, const Sample& after);
-  /// An event without its two samples (time-stepping: the switch lies inside a step).
+  /// An event without its two samples (time-stepping: the switch lies inside a step): counted,
+  /// stored from record_from on.
   bool mark(EventKind kind, double t, Vec2 q);
-  /// A stick interval; kept only when it has positive length.
+  /// A stick interval of positive length: counted, stored when it ends at or after record_from.
   void stick(double begin, double end, Vec2 q);
   void fail(Status status, std::string message);
 
 private:
   Solution& sol_;
   double record_from_;
+  const SampleSink* sink_;
+  double sink_t_ = -std::numeric_limits<double>::infinity(); // the last streamed time
   std::vector<double> ring_; // the last chatter_events event times
   std::size_t next_ = 0;
 };

@@ -48,7 +48,11 @@ struct Stats {
   std::int64_t steps = 0;     ///< accepted steps (analytic solver: closed-form pieces)
   std::int64_t rejected = 0;  ///< rejected steps of adaptive methods
   std::int64_t rhs_calls = 0; ///< evaluations of the right-hand side (or of the forcing)
-  std::int64_t events = 0;    ///< stop, breakaway and reversal events
+  std::int64_t events = 0;    ///< stop, breakaway and reversal events (all, stored or not)
+  std::int64_t stick_intervals = 0; ///< stick intervals of the whole run (stored or not)
+  /// Right-hand-side evaluations made only for output samples (the output grid inside a step),
+  /// not part of rhs_calls: recording does not change the computation.
+  std::int64_t output_calls = 0;
 };
 
 enum class Status {
@@ -71,8 +75,12 @@ struct Solution {
   /// In time order. Two samples with the same t mark a switch (an event): the interpolation never
   /// crosses it. Recording may start after the run start (SolveOptions::record_from).
   std::vector<Sample> samples;
+  /// From SolveOptions::record_from on (all of them are counted in stats.events).
   std::vector<Event> events;
-  std::vector<StickInterval> stick_intervals; ///< exact solvers only
+  /// Exact solvers only; those that end at or after SolveOptions::record_from (all of them are
+  /// counted in stats.stick_intervals).
+  std::vector<StickInterval> stick_intervals;
+  State final_state{}; ///< the state at t_end (also when no sample is stored)
   bool exact_stick = false; ///< true when stick intervals are exact (v == 0), not thresholded
   Stats stats;
   bool ok() const { return status == Status::finished; }

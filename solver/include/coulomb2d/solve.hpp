@@ -7,9 +7,21 @@
 
 namespace coulomb2d {
 
+/// Receives recorded samples one by one, in time order (two with the same t mark a switch).
+using SampleSink = std::function<void(const Sample&)>;
+
 struct SolveOptions {
-  /// Samples before this time are not stored (the statistics only need the last periods).
+  /// Samples before this time are not stored in Solution::samples (the statistics only need the
+  /// last periods), nor are the events before it and the stick intervals that end before it:
+  /// those are counted (Stats::events, Stats::stick_intervals). +infinity stores nothing.
   double record_from = 0.0;
+  /// When set, every sample of the whole run from t = 0 (the samples Solution::samples holds
+  /// with record_from = 0) is handed to it as it is computed, whatever record_from: a run can
+  /// stream its trajectory (TrajectoryCsvWriter, trajectory_writer.hpp) in bounded memory.
+  /// Recording never changes the computation: with or without a sink, and for any record_from,
+  /// a solver takes the same steps to the same final state (tests/output/recording_test.cpp);
+  /// the work of output samples is counted apart (Stats::output_calls).
+  SampleSink sink;
   /// Called now and then with the fraction of the run done (progress display).
   std::function<void(double)> progress;
 };
