@@ -38,9 +38,21 @@ double bracketed_root(const std::function<double(double)>& f, double a, double b
   return r.second;
 }
 
+double sampling_frequency(const Forcing& forcing) {
+  double w = 0.0;
+  for (const AxisForcing* axis : {&forcing.x, &forcing.y}) {
+    for (const Harmonic& h : axis->harmonics())
+      if (h.beta != 0.0) w = std::max(w, std::abs(h.Omega));
+    if (const Series* s = axis->series())
+      w = std::max(w, std::numbers::pi * static_cast<double>(s->times().size() - 1) /
+                          (s->end() - s->begin()));
+  }
+  return w;
+}
+
 double output_step(const Scene& scene) {
   double T = 2.0 * std::numbers::pi; // the natural period
-  const double w = scene.forcing.max_frequency();
+  const double w = sampling_frequency(scene.forcing);
   if (w > 0.0) T = std::min(T, 2.0 * std::numbers::pi / w);
   return T / 64.0;
 }
@@ -104,7 +116,23 @@ std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu
   };
   const auto dg = [&](double t) { return 2.0 * dot(forcing.value(t) - q_s, forcing.rate(t)); };
   // |F_in| must exceed mu_s beyond round-off (64 eps of mu_s^2): a touch is not a breakaway
-  return find_upcrossing(g, dg, t0, t1, h, calls, 64.0 * eps * std::max(mu_s * mu_s, 1e-300));
+  const double margin = 64.0 * eps * std::max(mu_s * mu_s, 1e-300);
+  if (forcing.harmonic_only()) return find_upcrossing(g, dg, t0, t1, h, calls, margin);
+  // A series: piece by piece between its sample times. On a linear piece F is linear and g a
+  // quadratic (plus the harmonic part, none in a scene file): its samples at the piece's ends
+  // and the check of a local maximum between them find any crossing; a cubic piece is sampled
+  // at least 8 times (g of degree 6 there).
+  const bool cubic = (forcing.x.series() && forcing.x.series()->interpolation() ==
+                                                Series::Interpolation::cubic) ||
+                     (forcing.y.series() &&
+                      forcing.y.series()->interpolation() == Series::Interpolation::cubic);
+  for (double a = t0; a < t1;) {
+    const double b = std::min(forcing.next_breakpoint(a), t1);
+    const double hp = cubic ? std::min(h, (b - a) / 8.0) : h;
+    if (const auto r = find_upcrossing(g, dg, a, b, hp, calls, margin)) return r;
+    a = b;
+  }
+  return std::nullopt;
 }
 
 Sample Recorder::slip_sample(const Scene& scene, double t, const State& s, Vec2 direction) {

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "coulomb2d/exact_model.hpp"
 #include "coulomb2d/solve.hpp"
 #include "coulomb2d/xia_model.hpp"
 
@@ -20,8 +21,10 @@ public:
     solution.solver = std::move(solver);
     solution.t_begin = std::max(0.0, std::min(options.record_from, t_end));
     // Largest step: 1/16 of the shortest forcing or natural period keeps the quintic Hermite
-    // dense output (trajectory.hpp) far below the integration tolerance.
-    max_dt = 2.0 * 3.14159265358979323846 / (16.0 * std::max(1.0, scene.forcing.max_frequency()));
+    // dense output (trajectory.hpp) far below the integration tolerance (a series counts by
+    // its mean spacing, exact::sampling_frequency; the steps stop at its sample times anyway).
+    max_dt = 2.0 * 3.14159265358979323846 /
+             (16.0 * std::max(1.0, exact::sampling_frequency(scene.forcing)));
   }
 
   /// Records an accepted state; false (and a status) when the run must stop.

@@ -24,8 +24,17 @@ using coulomb2d::input_force; // Eq. (23), input_force.hpp
 double bracketed_root(const std::function<double(double)>& f, double a, double b, double fa,
                       double fb);
 
-/// The spacing of the output grid: 1/64 of the shortest of the forcing periods and of the
-/// natural period 2 pi. It keeps the quintic Hermite dense output (trajectory.hpp) at ~1e-11.
+/// The frequency that sets sampling steps (the output grid, Xia's largest step): the largest
+/// Omega of a forced harmonic term and, for a time series, pi (n - 1)/(t_n - t_0), the Nyquist
+/// frequency of its mean spacing (of its smallest one for a uniform series). Not the smallest
+/// spacing (AxisForcing::max_frequency): one interval of 1e-9 in a CSV series set the output step
+/// of the whole run to a fraction of it (duration 1e-3: 145 s, 2.9 GB).
+double sampling_frequency(const Forcing&);
+
+/// The spacing of the output grid: 1/64 of the shortest of the periods 2 pi/sampling_frequency
+/// and of the natural period 2 pi. It keeps the quintic Hermite dense output (trajectory.hpp) at
+/// ~1e-11 for harmonic forcing. A run of duration D has at most 64 D max(1, w)/(2 pi) grid
+/// times, w = sampling_frequency: for a series at most 32 (n - 1) D/(t_n - t_0) <= 32 n.
 double output_step(const Scene&);
 
 /// The decision at a stop (v = 0) with input force F_in whose rate (at the fixed position) is
@@ -46,6 +55,9 @@ std::optional<double> find_upcrossing(const std::function<double(double)>& g,
 /// The breakaway time of a mass stuck at q_s from t0: the first upward crossing of
 /// |F(t) - q_s|^2 - mu_s^2 in (t0, t1] (find_upcrossing with spacing h); nullopt when it stays
 /// stuck (also decided at once when |q_s| + |F|_max < mu_s, a bound that holds for all t).
+/// With a time series the search runs piece by piece between its sample times (where F is
+/// linear, or a cubic, in closed form: no finer sampling is needed there than the harmonic part's
+/// h; a cubic piece is sampled at least 8 times), not at the series' smallest spacing.
 std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu_s, double t0,
                                      double t1, double h, std::int64_t& calls);
 
