@@ -1,6 +1,8 @@
 // summary_json and write_trajectory_csv (output.hpp).
 #include "coulomb2d/output.hpp"
 
+#include "coulomb2d/trajectory_writer.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -157,14 +159,9 @@ nlohmann::json summary_json(const Scene& scene, const Solution& sol, const Analy
 }
 
 void write_trajectory_csv(const std::filesystem::path& file, const Solution& sol) {
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(file.c_str(), "w"), &std::fclose);
-  if (!f) throw std::runtime_error("cannot write " + file.string());
-  std::fputs("t,x,y,vx,vy,F_mu_x,F_mu_y,theta,mode\n", f.get());
-  for (const Sample& s : sol.samples)
-    std::fprintf(f.get(), "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", s.t, s.state[ix],
-                 s.state[iy], s.state[ivx], s.state[ivy], s.friction.x, s.friction.y, s.theta,
-                 static_cast<int>(s.mode));
-  if (std::ferror(f.get())) throw std::runtime_error("error writing " + file.string());
+  TrajectoryCsvWriter w(file); // (the rows a streamed run writes, trajectory_writer.hpp)
+  for (const Sample& s : sol.samples) w.write(s);
+  w.close();
 }
 
 } // namespace coulomb2d
