@@ -18,8 +18,11 @@
 #include "commands.hpp"
 #include "coulomb2d/output.hpp"
 #include "coulomb2d/outputs/staged_folder.hpp"
+#include "coulomb2d/resample.hpp"
+#include "coulomb2d/run_budget.hpp"
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/solve.hpp"
+#include "coulomb2d/trajectory_writer.hpp"
 
 namespace fs = std::filesystem;
 
@@ -31,7 +34,8 @@ struct RunArgs {
   std::string scene;
   std::string model, method;
   std::optional<double> alpha, dt, rtol, atol, periods, duration;
-  std::optional<std::string> out; // set (possibly to "") when --out was given
+  std::optional<double> sample_dt; // --sample-dt: trajectory.csv on the grid t = k H
+  std::optional<std::string> out;  // set (possibly to "") when --out was given
   bool json = false;
   std::map<std::string, std::string> given; // the numbers as typed, by flag, for messages
 };
@@ -84,12 +88,6 @@ outputs::FolderRules run_output_rules() {
           }};
 }
 
-// The trajectory of the run, into the staging folder. (A streaming writer constructed on
-// staging/trajectory.csv before solve() replaces this call.)
-void write_trajectory(const fs::path& staging, const Solution& sol) {
-  write_trajectory_csv(staging / "trajectory.csv", sol);
-}
-
 void write_summary(const fs::path& staging, const nlohmann::json& summary) {
   const fs::path file = staging / "summary.json";
   std::ofstream f(file);
@@ -136,8 +134,24 @@ int run(const RunArgs& a) {
   if (a.out && a.out->empty())
     return bad("--out \"\": an empty path; give the folder to write trajectory.csv and "
                "summary.json into");
+  if (a.sample_dt && !a.out)
+    return bad("--sample-dt sets the rows of trajectory.csv: it needs --out DIR");
+  if (a.sample_dt && !(*a.sample_dt > 0.0 && std::isfinite(*a.sample_dt)))
+    return bad("--sample-dt = " +
+               (a.given.count("--sample-dt") ? a.given.at("--sample-dt") : std::string("?")) +
+               ": must be a finite number > 0 (the spacing of trajectory.csv's rows)");
   Scene scene;
   if (const int rc = load_scene(a, scene); rc != 0) return rc;
+
+  // Only the last two periods are stored (the analysis needs one and the residual); with --out
+  // the whole trajectory streams to trajectory.csv as it is computed. A run past the limits of
+  // run_budget.hpp is refused before anything is made (docs/run.md).
+  SolveOptions options;
+  const double T = statistics_period(scene).value_or(run_duration(scene));
+  options.record_from = std::max(0.0, run_duration(scene) - 2.0 * T);
+  if (const auto why =
+          check_run_budget(scene, {options.record_from, a.out.has_value(), a.sample_dt}))
+    return bad(a.scene + ": " + *why);
 
   // The output folder is checked, and its staging folder made, before the run starts.
   std::unique_ptr<outputs::StagedFolder> out;
@@ -149,10 +163,24 @@ int run(const RunArgs& a) {
     }
   }
 
-  SolveOptions options;
-  const double T = statistics_period(scene).value_or(run_duration(scene));
-  // Without --out only the last two periods are kept: the analysis needs one and the residual.
-  if (!out) options.record_from = std::max(0.0, run_duration(scene) - 2.0 * T);
+  std::unique_ptr<TrajectoryCsvWriter> writer;
+  std::unique_ptr<UniformResampler> resampler;
+  if (out) {
+    try {
+      writer = std::make_unique<TrajectoryCsvWriter>(out->path() / "trajectory.csv",
+                                                     a.sample_dt.has_value());
+    } catch (const std::exception& e) {
+      std::cerr << "error: --out " << *a.out << ": " << e.what() << '\n';
+      return 3;
+    }
+    if (a.sample_dt) {
+      resampler = std::make_unique<UniformResampler>(
+          scene, *a.sample_dt, [w = writer.get()](const Sample& s, bool ev) { w->write(s, ev); });
+      options.sink = resampler->sink();
+    } else {
+      options.sink = writer->sink();
+    }
+  }
   const bool tty = ::isatty(STDERR_FILENO) != 0;
   if (tty) options.progress = [](double f) { std::fprintf(stderr, "\r  %5.1f %%", 100.0 * f); };
   const Solution sol = solve(scene, options);
@@ -161,7 +189,7 @@ int run(const RunArgs& a) {
   const nlohmann::json summary = summary_json(scene, sol, an, false);
   if (out) {
     try {
-      write_trajectory(out->path(), sol);
+      writer->close();
       write_summary(out->path(), summary_json(scene, sol, an, true));
       out->commit();
     } catch (const std::exception& e) {
@@ -197,8 +225,13 @@ void add_run_command(CLI::App& app, int& exit_code) {
       {"--duration",
        cmd->add_option("--duration", a->duration, "Override run.duration (time units, > 0)")}};
   cmd->add_option("--out", a->out,
-                  "Write trajectory.csv and summary.json into this folder (replaced whole: "
-                  "docs/outputs.md)");
+                  "Write trajectory.csv (streamed as the run computes it) and summary.json into "
+                  "this folder (replaced whole: docs/outputs.md, docs/run.md)");
+  numbers.push_back(
+      {"--sample-dt",
+       cmd->add_option("--sample-dt", a->sample_dt,
+                       "With --out: trajectory.csv on the uniform grid t = k H from the dense "
+                       "output, each switch as two extra rows (column event = 1; docs/run.md)")});
   cmd->add_flag("--json", a->json, "Print exactly one JSON object (the summary) on stdout");
   cmd->footer("Exit codes: 0 finished, 1 the run failed (status in the summary), 2 bad input "
               "(nothing run, nothing written), 3 the output could not be written.\n"

@@ -49,7 +49,7 @@ coulomb2d_test_folder(orbits coulomb2d::orbits coulomb2d::reference Eigen3::Eige
 add_test(NAME cli_orbit COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/orbits/orbit_cli.py
                                 $<TARGET_FILE:coulomb2d> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_orbit PROPERTIES LABELS cli TIMEOUT 300)
-coulomb2d_test_folder(output)
+coulomb2d_test_folder(recording) # solver output: recording, streaming, --sample-dt, the run budget
 
 add_subdirectory(stress)
 include(${PROJECT_SOURCE_DIR}/fuzz/stress.cmake) # the long fuzz run (label stress)

@@ -76,9 +76,10 @@ def run(scene, **overrides):
 
 def solve(scene, *, record_from=0.0, **overrides):
     """Solves the scene (overrides as for run) and returns a Solution with the trajectory from
-    `record_from` on (default: the whole run). Recording is part of the computation: with a
-    different record_from the adaptive steps differ in the last bits; run() records what
-    `coulomb2d run` records."""
+    `record_from` on (default: the whole run), its events and the stick intervals that end from
+    there on (those before are counted in the summary's stats, not stored). Recording never
+    changes the computation: any record_from gives the same steps to the same final state;
+    run() records what `coulomb2d run` records."""
     s = _as_scene(scene)
     if overrides:
         s = s.with_overrides(**overrides)

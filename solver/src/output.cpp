@@ -3,6 +3,7 @@
 
 #include "coulomb2d/trajectory_writer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -123,19 +124,21 @@ nlohmann::json summary_json(const Scene& scene, const Solution& sol, const Analy
                       {"line_residual", number(an.shape.line_residual)},
                       {"ellipse_residual", number(an.shape.ellipse_residual)},
                       {"axis_ratio", number(an.shape.axis_ratio)}};
-  // The state at the time reached, when it was recorded (a run that stopped before the record
-  // began has none: null, never the start state).
+  // The state at the time reached (Solution::final_state: the solver's state at t_end whatever
+  // was stored; a run that failed early reports where it got, never the start state as the end);
+  // null when it is not finite.
   j["t_end"] = sol.t_end;
-  if (!sol.samples.empty() && sol.samples.back().t == sol.t_end) {
-    const State& fs = sol.samples.back().state;
+  const State& fs = sol.final_state;
+  if (std::all_of(fs.begin(), fs.end(), [](double v) { return std::isfinite(v); }))
     j["final_state"] = {sol.t_end, fs[ix], fs[iy], fs[ivx], fs[ivy]};
-  } else {
+  else
     j["final_state"] = json();
-  }
   j["stats"] = {{"steps", sol.stats.steps},
                 {"rejected", sol.stats.rejected},
                 {"rhs_calls", sol.stats.rhs_calls},
-                {"events", sol.stats.events}};
+                {"events", sol.stats.events},
+                {"stick_intervals", sol.stats.stick_intervals},
+                {"output_calls", sol.stats.output_calls}};
   if (detailed) {
     json sticks = json::array();
     for (const StickInterval& s : an.stick_intervals)

@@ -57,6 +57,7 @@ RunEstimate estimate_run(const Scene& scene, const OutputPlan& plan) {
   e.stored_min = std::floor(W * certain_rate);
   e.stored_max = e.stored_min + extra;
   if (plan.stream) {
+    e.streamed_min = std::floor(D * certain_rate) + 1.0;
     if (plan.sample_dt) {
       e.rows_min = std::floor(D / *plan.sample_dt) + 1.0;
       e.rows_max = e.rows_min + 2.0 * e.step_budget; // (events' rows)
@@ -92,10 +93,17 @@ std::optional<std::string> check_run_budget(const Scene& scene, const OutputPlan
                       " time units, above the limit of " + g(limits.max_rows) +
                       " rows: shorten run.duration / run.periods";
     const double H = e.duration / limits.max_rows;
-    why += plan.sample_dt ? ", or give a --sample-dt of at least " + g(H)
-                          : ", or write a uniform grid with --sample-dt (at least " + g(H) + ")";
+    if (e.streamed_min <= limits.max_streamed_samples)
+      why += plan.sample_dt ? ", or give a --sample-dt of at least " + g(H)
+                            : ", or write a uniform grid with --sample-dt (at least " + g(H) + ")";
     return why;
   }
+  if (plan.sample_dt && e.streamed_min > limits.max_streamed_samples)
+    return "--sample-dt resamples the solver's samples, at least " + g(e.streamed_min) + " over " +
+           g(e.duration) + " time units" +
+           (e.output_step > 0.0 ? " (its output grid is " + g(e.output_step) + ")" : "") +
+           ", above the limit of " + g(limits.max_streamed_samples) +
+           ": shorten run.duration / run.periods";
   if (e.stored_min > limits.max_stored_samples)
     return "the analysis window (" + g(e.duration - std::max(0.0, plan.record_from)) +
            " time units) would store at least " + g(e.stored_min) + " samples (" +

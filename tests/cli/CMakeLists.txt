@@ -18,6 +18,17 @@ add_test(NAME cli_contract
                  $<TARGET_FILE:coulomb2d>)
 set_tests_properties(cli_contract PROPERTIES LABELS cli TIMEOUT 300)
 
+# run --out streaming, --sample-dt and the run's limits (docs/run.md); the 10 000-period resident
+# memory check under the label slow.
+add_test(NAME cli_run_streaming
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_streaming.py
+                 $<TARGET_FILE:coulomb2d>)
+set_tests_properties(cli_run_streaming PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli_run_streaming_long
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_streaming.py
+                 $<TARGET_FILE:coulomb2d> --long)
+set_tests_properties(cli_run_streaming_long PROPERTIES LABELS slow TIMEOUT 1500)
+
 # The command-line overrides of `run` (tests/scene/cli_overrides.py; the scene reader's side).
 add_test(NAME cli_overrides
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/scene/cli_overrides.py

@@ -122,22 +122,28 @@ try:
             and js.get("stops_per_period") is None and js.get("orbit") is None
             and is_num(js.get("stops_in_window")) and abs(js.get("window_periods", 0) - 3 / (10 * math.pi)) < 1e-12,
             str({k: js.get(k) for k in ("window_kind", "stops_per_period", "orbit", "window_periods")}))
-    budget = write(os.path.join(tmp, "budget.toml"), fig6("xia", 40, "max_steps = 50\n"))
+    # 4000 steps: above the 3 200 that dopri5's largest step (2 pi/16) needs over 40 periods at
+    # least (a budget below that is refused before the run, exit 2), far below the 31 229 it takes
+    budget = write(os.path.join(tmp, "budget.toml"), fig6("xia", 40, "max_steps = 4000\n"))
     rc, out, err = run(exe, ["run", budget, "--json"])
     js = one_json_object(out) or {}
     nulls = ["max_abs_x", "max_abs_y", "stops_per_period", "stick_fraction", "orbit", "window",
-             "final_state", "steady_residual"]
+             "steady_residual"]
     c.check("a run that stops at its step budget: exit 1, status step_budget, window_kind none, "
-            "every statistic null, and no final state (the record would have begun later)",
+            "every statistic null (the record would have begun later), the final state the one "
+            "reached at t_end",
             rc == 1 and js.get("status") == "step_budget" and js.get("window_kind") == "none"
             and all(js.get(k, 0) is None for k in nulls) and js.get("steady") is False
-            and is_num(js.get("t_end")), f"rc={rc} " + str({k: js.get(k) for k in nulls}))
+            and is_num(js.get("t_end")) and isinstance(js.get("final_state"), list)
+            and js["final_state"][0] == js["t_end"] and 0 < js["t_end"] < 40 * 10 * math.pi,
+            f"rc={rc} " + str({k: js.get(k) for k in nulls + ["final_state"]}))
+    final_without_out = js.get("final_state")
     out_dir = os.path.join(tmp, "budget-out")
     rc, out, err = run(exe, ["run", budget, "--json", "--out", out_dir])
     js = one_json_object(out) or {}
-    c.check("... with --out (recorded from t = 0): the final state is the state reached at t_end, "
-            "the statistics still null, summary.json written", rc == 1 and js.get("max_abs_x", 0) is None
-            and isinstance(js.get("final_state"), list) and js["final_state"][0] == js["t_end"]
+    c.check("... with --out (streamed from t = 0): the same final state to the last bit, the "
+            "statistics still null, summary.json written", rc == 1 and js.get("max_abs_x", 0) is None
+            and isinstance(js.get("final_state"), list) and js["final_state"] == final_without_out
             and os.path.isfile(os.path.join(out_dir, "summary.json")), f"rc={rc} {js.get('final_state')}")
 
     # ---- --out

@@ -48,9 +48,8 @@ inline Solution run_exact(Scene s, double rtol) {
   s.run.method = Method::event;
   s.run.rtol = rtol;
   s.run.atol.reset();
-  SolveOptions opt;
-  opt.record_from = std::max(0.0, run_duration(s) - *statistics_period(s));
-  return solve(s, opt);
+  return solve(s, {}); // the whole run stored: every event is compared (record_from would keep
+                       // only the events from it on and count the others)
 }
 
 /// Runs both on the scene (its run length and statistics period) and checks every quantity.

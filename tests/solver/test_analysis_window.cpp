@@ -94,7 +94,8 @@ TEST(AnalysisWindow, ARunThatDidNotFinishHasNoStatistics) {
   Solution sol = synthetic(20.0, {{4.5, 6.5}, {14.5, 16.5}});
   sol.status = Status::step_budget;
   sol.message = "step budget exhausted";
-  sol.t_end = 23.25; // the time reached, after the last recorded sample
+  sol.t_end = 23.25;                          // the time reached, after the last recorded sample
+  sol.final_state = {0.125, -0.25, 0.5, 0.0}; // the solver's state there (Solution::final_state)
   const Analysis an = analyse(scene, sol);
   EXPECT_EQ(an.window_kind, WindowKind::none);
   for (double v : {an.max_abs_x, an.max_abs_y, an.stops_per_period, an.stops_in_window,
@@ -104,9 +105,11 @@ TEST(AnalysisWindow, ARunThatDidNotFinishHasNoStatistics) {
   EXPECT_TRUE(an.shape.orbit.empty());
   EXPECT_NEAR(an.periods, 2.325, 1e-15); // how far the run got, not how far it was meant to
   const nlohmann::json j = summary_json(scene, sol, an, false);
-  for (const char* key : {"max_abs_x", "max_abs_y", "stops_per_period", "stick_fraction", "orbit",
-                          "window", "final_state"})
+  for (const char* key :
+       {"max_abs_x", "max_abs_y", "stops_per_period", "stick_fraction", "orbit", "window"})
     EXPECT_TRUE(j[key].is_null()) << key << " = " << j[key];
+  // the state reached, not the last stored sample's nor the start state
+  EXPECT_EQ(j["final_state"], nlohmann::json({23.25, 0.125, -0.25, 0.5, 0.0}));
   EXPECT_EQ(j["t_end"], 23.25);
   EXPECT_EQ(j["status"], "step_budget");
   EXPECT_EQ(j["analysed"].get<std::string>().rfind("none: the run did not finish", 0), 0u);

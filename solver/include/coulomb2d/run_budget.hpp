@@ -34,14 +34,18 @@ struct RunEstimate {
   double stored_max = 0.0;
   double rows_min = 0.0; ///< rows of trajectory.csv (0 without --out)
   double rows_max = 0.0;
+  /// Samples the solver hands to the stream (--out): with --sample-dt the resampler reads them
+  /// all (the output grid and the steps) whatever H, so they bound the run's work, not its files.
+  double streamed_min = 0.0;
   static constexpr double sample_bytes = sizeof(Sample); ///< one stored Sample
   static constexpr double row_bytes = 9 * 24 + 10;       ///< a CSV row at most (%.17g)
 };
 
 /// The limits (docs/run.md).
 struct RunLimits {
-  double max_rows = 2e7;           ///< trajectory rows of one run (~4.5 GB of CSV)
-  double max_stored_samples = 1e7; ///< samples stored for the analysis (~1 GB)
+  double max_rows = 2e7;             ///< trajectory rows of one run (~4.5 GB of CSV)
+  double max_stored_samples = 1e7;   ///< samples stored for the analysis (~1 GB)
+  double max_streamed_samples = 2e8; ///< samples streamed through --sample-dt (minutes of work)
 };
 
 RunEstimate estimate_run(const Scene&, const OutputPlan&);

@@ -19,7 +19,7 @@ struct SolveOptions {
   /// with record_from = 0) is handed to it as it is computed, whatever record_from: a run can
   /// stream its trajectory (TrajectoryCsvWriter, trajectory_writer.hpp) in bounded memory.
   /// Recording never changes the computation: with or without a sink, and for any record_from,
-  /// a solver takes the same steps to the same final state (tests/output/recording_test.cpp);
+  /// a solver takes the same steps to the same final state (tests/recording/recording_test.cpp);
   /// the work of output samples is counted apart (Stats::output_calls).
   SampleSink sink;
   /// Called now and then with the fraction of the run done (progress display).

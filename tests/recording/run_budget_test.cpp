@@ -54,14 +54,25 @@ TEST(RunBudget, UnforcedLongRunWithOutIsRefused) {
   ASSERT_TRUE(why);
   EXPECT_TRUE(has(*why, "1.02e+10 trajectory rows")) << *why; // 1e9 / (2 pi/64)
   EXPECT_TRUE(has(*why, "run.duration")) << *why;
-  EXPECT_TRUE(has(*why, "--sample-dt (at least 50)")) << *why; // 1e9 / 2e7
+
   // the same run without --out stores two periods: it fits
   EXPECT_FALSE(check_run_budget(s, {*s.run.duration - 2 * pi, false, std::nullopt}));
-  // and with a coarse enough grid it fits as well
-  EXPECT_FALSE(check_run_budget(s, {*s.run.duration - 2 * pi, true, 100.0}));
-  const auto fine = check_run_budget(s, {*s.run.duration - 2 * pi, true, 10.0});
+  // a coarse grid does not help: the resampler still reads the solver's 1.02e10 grid samples
+  EXPECT_FALSE(has(*why, "--sample-dt (at least")) << *why;
+  const auto coarse = check_run_budget(s, {*s.run.duration - 2 * pi, true, 100.0});
+  ASSERT_TRUE(coarse);
+  EXPECT_TRUE(has(*coarse, "resamples the solver's samples, at least 1.02e+10")) << *coarse;
+  EXPECT_TRUE(has(*coarse, "run.duration")) << *coarse;
+  // a duration of 1e7: 1.02e8 solver samples to resample; 1e6 rows at --sample-dt 10 fit,
+  // 1e7 rows at 1 fit, the 1.02e8 rows of the solver's own samples do not
+  s.run.duration = 1e7;
+  EXPECT_FALSE(check_run_budget(s, {*s.run.duration - 2 * pi, true, 10.0}));
+  const auto fine = check_run_budget(s, {*s.run.duration - 2 * pi, true, std::nullopt});
   ASSERT_TRUE(fine);
-  EXPECT_TRUE(has(*fine, "give a --sample-dt of at least 50")) << *fine;
+  EXPECT_TRUE(has(*fine, "--sample-dt (at least 0.5)")) << *fine;
+  const auto finer = check_run_budget(s, {*s.run.duration - 2 * pi, true, 0.1});
+  ASSERT_TRUE(finer);
+  EXPECT_TRUE(has(*finer, "give a --sample-dt of at least 0.5")) << *finer;
 }
 
 // alpha 1e12, rk4 with dt 1e-12: ran to the 2e7-step budget before.
