@@ -1,6 +1,9 @@
 // The extremes grid (issue 8, ctest label `stress`): every model x method at the extremes of
 // each parameter, one factor at a time from a base scene. Every run must end with a status
 // (finished, or failed with a reason) and a finite state; the physics at the extremes is checked.
+// A run that ends on its step budget is reported as such (verdict "budget"), and is a failed
+// check unless the case expects it (expects_budget: said why). Progress on stdout: case i of n,
+// elapsed, estimated remaining.
 // Writes stress.json and stress.md (the table of the report) into the folder given as argv[1].
 #include <chrono>
 #include <cmath>
@@ -14,7 +17,9 @@
 #include <vector>
 
 #include "coulomb2d/analysis.hpp"
+#include "coulomb2d/run_budget.hpp"
 #include "coulomb2d/solve.hpp"
+#include "progress.hpp"
 
 using namespace coulomb2d;
 using nlohmann::json;
@@ -138,6 +143,23 @@ bool finite_state(const Solution& sol) {
   return true;
 }
 
+// The cases that cannot finish within their step budget, and must end on it (with a status, in
+// bounded time) rather than finish:
+// - a certain step count above the budget (estimate_run, run_budget.hpp): a fixed step dt = 1e-6
+//   over 3 periods of Fig. 6 is 9.4e7 steps of rk4 or Moreau, above 3e6 (`coulomb2d run` refuses
+//   such a scene before it starts; the solver must stop it too);
+// - Xia's model at alpha 1e9 in the explicit dopri5: the regularised friction's stiffness is
+//   ~mu_k alpha / 2 = 2e8 near v = 0, so stability holds the step to ~3.3 / 2e8 = 1.6e-8 while the
+//   mass is nearly at rest (a third of the run): ~2e9 steps, above 3e6 (rosenbrock4 finishes);
+// - Xia's model at alpha 1e2 in rosenbrock4 over 1e4 periods: ~21 000 steps per period of Fig. 6
+//   (41 914 for two, tests/recording/recording_test.cpp), ~2e8 in all; with the grid's 1e8 it
+//   ran 751 s and ended on the budget. It gets a budget of 1e6 steps (~50 periods, seconds).
+bool expects_budget(const Factor& f, const Config& c, const Scene& s) {
+  if (f.name == "long run" && c.name == "xia/rosenbrock4") return true;
+  if (f.name == "alpha" && f.value == "1e+09" && c.method == Method::dopri5) return true;
+  return estimate_run(s, {}).steps > static_cast<double>(s.run.max_steps);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -152,6 +174,12 @@ int main(int argc, char** argv) {
   };
   std::string md = "| factor | value | model/method | solver | status | verdict | error vs exact | "
                    "steps | seconds |\n|---|---|---|---|---|---|---|---|---|\n";
+  int cases = 0;
+  for (const Factor& f : factors())
+    for (const Config& c : configs)
+      cases += !(f.xia_only && c.model == Model::exact) &&
+               !(f.fixed_step_only && c.method != Method::rk4 && c.method != Method::moreau);
+  stress::Progress progress(cases);
   for (const Factor& f : factors()) {
     Scene ref_scene = base();
     f.apply(ref_scene);
@@ -165,6 +193,9 @@ int main(int argc, char** argv) {
       f.apply(s);
       s.run.model = c.model;
       s.run.method = c.method;
+      if (f.name == "long run" && c.name == "xia/rosenbrock4") s.run.max_steps = 1'000'000;
+      const bool budget_expected = expects_budget(f, c, s);
+      progress.next(f.name + "=" + f.value + " " + c.name);
       const Outcome o = c.name == "exact/event" ? ref : run(s);
       const bool finite = finite_state(o.sol);
       const double scale = std::max(ref.an.max_abs_x, 1e-300);
@@ -181,6 +212,8 @@ int main(int argc, char** argv) {
                                 ? "ok"
                                 : "inaccurate";
       if (!finite) verdict = "failed";
+      const bool budget = o.sol.status == Status::step_budget;
+      if (budget) verdict = budget_expected ? "budget (expected)" : "budget";
       rows.push_back({{"factor", f.name},
                       {"value", f.value},
                       {"config", c.name},
@@ -204,6 +237,11 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       check(f.name + "=" + f.value + " " + c.name + ": a status and a finite state", finite,
             std::string(to_string(o.sol.status)) + " " + o.sol.message);
+      check(f.name + "=" + f.value + " " + c.name +
+                (budget_expected ? ": ends on its step budget (expected)"
+                                 : ": does not end on its step budget"),
+            budget == budget_expected,
+            std::to_string(o.sol.stats.steps) + " steps of " + std::to_string(s.run.max_steps));
       // The physics at the extremes.
       if (f.name == "beta" && f.value == "0")
         check("beta=0 " + c.name + ": stays at rest", o.an.max_abs_x == 0 && o.an.max_abs_y == 0,
