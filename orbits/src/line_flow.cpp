@@ -71,9 +71,9 @@ PeriodMapResult exact_flow_line(const Scene& scene, Vec2 d, double t0, const Sta
   sc.run.duration = duration;
   sc.run.rtol = tol.rtol;
   sc.run.atol = tol.atol;
-  SolveOptions so;
-  so.record_from = duration;
-  const Solution sol = solve(sc, so);
+  // The whole flow is stored: its events build the monodromy (with a later record_from the
+  // earlier events are only counted, solve.hpp). Recording does not change the computation.
+  const Solution sol = solve(sc, {});
   res.stats.rhs_calls = sol.stats.rhs_calls;
   res.stats.steps = sol.stats.steps;
   res.stats.time_integrated = duration;

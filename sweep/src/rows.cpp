@@ -39,7 +39,9 @@ const std::vector<std::string>& summary_fields() {
                                                "stats.steps",
                                                "stats.rejected",
                                                "stats.rhs_calls",
-                                               "stats.events"};
+                                               "stats.events",
+                                               "stats.stick_intervals",
+                                               "stats.output_calls"};
   return fields;
 }
 
