@@ -8,9 +8,11 @@
 #include <memory>
 #include <sstream>
 
+#include "alpha_points.hpp"
 #include "coulomb2d/energy.hpp"
 #include "coulomb2d/trajectory.hpp"
 #include "figures.hpp"
+#include "motion_law.hpp"
 #include "scene_runs.hpp"
 
 namespace coulomb2d::repro {
@@ -90,25 +92,26 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
       "beyond_exact_solver_is_event_2d", exact.sol.solver == "exact/event-2d", Kind::quantitative,
       "a time series never takes the harmonic-only 1-D closed form: " + exact.sol.solver);
 
-  // The exact friction law holds on the recorded window.
-  const Locus le = friction_locus(exact);
-  res.check("beyond_exact_friction_kinetic_sliding", le.slide_max_dev, 0.0, 1e-12,
-            Kind::quantitative, "sliding friction has magnitude mu_k = 0.3");
-  res.check_at_most("beyond_exact_friction_inside_static_stuck", le.stuck_max, 0.4 * (1 + 1e-12),
-                    Kind::quantitative, "stuck friction = F_in inside mu_s");
+  // The exact friction law, read from the motion (restarts with the series shifted).
+  check_motion_law(res, "beyond_exact", exact);
   // Energy balance over the recorded window (the law's friction power, quadrature on the dense
-  // output): to 1e-9 relative, as for the periodic figures.
+  // output). The event solver's local errors are below rtol = 1e-12 and the balance is a
+  // quadrature of the quintic Hermite dense output on the series' 0.05 steps (error ~h^6/46080
+  // |x^(6)| ~ 3e-13 of the scale); measured 5.3e-12 over 400 time units: 1e-10 (19x).
   const EnergyBalance eb =
       energy_balance(exact.scene, exact.sol, exact.sol.t_begin, exact.sol.t_end);
-  res.check_at_most("beyond_exact_energy_balance_relative", std::abs(eb.relative()), 1e-9,
+  res.check_at_most("beyond_exact_energy_balance_relative", std::abs(eb.relative()), 1e-10,
                     Kind::quantitative,
-                    "work of F = dKE + dPE + viscous + mu_k * sliding distance");
+                    "work of F = dKE + dPE + viscous + mu_k * sliding distance, relative to the "
+                    "scale of its terms");
 
-  // The series against the sum it was sampled from. Spline error (5/384) h^4 max|F''''| ~ 1e-9
-  // inside, O(h^2) ~ 1e-4 near t = 0 (natural end condition); linear h^2/8 max|F''| ~ 1e-4
-  // everywhere. The exact response to the cubic series must be much closer to the response to
-  // the harmonic sum than the response to the linear one: at least 30x (the forcing errors
-  // differ by ~1e3 inside; the end effect is shared and decays like exp(-xi t/2)).
+  // The series against the sum it was sampled from. The response to a forcing error e_F(t) is
+  // that of the damped oscillator (gain at most G = 1/(xi sqrt(1 - xi^2/4)) = 2.07 for xi 0.5)
+  // plus what a shifted stop or breakaway moves: both scale with e_F. The cubic spline's error
+  // inside is (5/384) h^4 max|F''''| ~ 1e-9; the natural end condition's O(h^2) error near t = 0
+  // decays like exp(-xi t/2) long before the window (t >= 300). So the exact response to the
+  // cubic series must lie within 10 G max e_F of the response to the harmonic sum; the linear
+  // interpolation's response (error h^2/8 max|F''| ~ 1e-4) is reported beside it.
   Scene harmonic = with_model(base, Model::exact);
   harmonic.forcing = generating_sum(options);
   const Run truth = run("exact-harmonic-sum", harmonic, 4.0);
@@ -117,48 +120,65 @@ int reproduce_beyond_timeseries(const ReproOptions& options) {
           with_interpolation(with_model(base, Model::exact), Series::Interpolation::linear), 4.0);
   const double d_cubic = max_position_distance(exact, truth),
                d_linear = max_position_distance(linear, truth);
-  res.check_at_most("beyond_cubic_series_vs_harmonic_sum", d_cubic, d_linear / 30.0,
-                    Kind::quantitative,
-                    "max position distance over the window: cubic " + fmt(d_cubic, 3) +
-                        ", linear " + fmt(d_linear, 3));
-  res.extra()["series_vs_harmonic_sum"] = {{"cubic", d_cubic}, {"linear", d_linear}};
-
-  // Xia's model against the exact one as alpha grows (amplitude and stick fraction).
-  json sweep = json::array();
-  std::vector<double> alphas = {1e2, 1e3, 1e4, 1e5}, amp_err, stick_err;
-  for (double a : alphas) {
-    const Run r = run("xia", with_model(base, Model::xia, a), 2.0);
-    const double ea = std::max(rel_err(r.an.max_abs_x, exact.an.max_abs_x),
-                               rel_err(r.an.max_abs_y, exact.an.max_abs_y));
-    const double es = std::abs(r.an.stick_fraction - exact.an.stick_fraction);
-    amp_err.push_back(ea);
-    stick_err.push_back(es);
-    sweep.push_back({{"alpha", a},
-                     {"amplitude_error", ea},
-                     {"stick_fraction_error", es},
-                     {"status", std::string(to_string(r.sol.status))},
-                     {"steps", r.sol.stats.steps}});
+  double e_F = 0.0;
+  for (int j = 0; j <= 20000; ++j) {
+    const double t = exact.sol.t_begin + (exact.sol.t_end - exact.sol.t_begin) * j / 20000;
+    e_F = std::max(e_F, norm(forcing_here(exact.scene, t) - forcing_here(harmonic, t)));
   }
+  const double xi = base.system.xi_x, G = 1.0 / (xi * std::sqrt(1.0 - xi * xi / 4.0));
+  res.note("series against the harmonic sum: max forcing error " + fmt(e_F, 3) +
+           " over the recorded window; response distance cubic " + fmt(d_cubic, 3) + ", linear " +
+           fmt(d_linear, 3));
+  res.check_at_most("beyond_cubic_series_vs_harmonic_sum", d_cubic, 10.0 * G * e_F,
+                    Kind::quantitative,
+                    "max position distance over the window between the exact responses to the "
+                    "cubic series and to the harmonic sum it was sampled from, against 10 G max "
+                    "|F_series - F_sum| = 10 * " +
+                        fmt(G, 3) + " * " + fmt(e_F, 3));
+  res.extra()["series_vs_harmonic_sum"] = {
+      {"cubic", d_cubic}, {"linear", d_linear}, {"forcing_error", e_F}, {"gain_bound", G}};
+
+  // Xia's model against the exact one as alpha grows: integrator-converged points
+  // (alpha_points.hpp; a series has no period, so "finished" replaces "steady"). Data only: the
+  // conclusions per scene class are drawn by the alpha_convergence reproduction.
+  json sweep = json::array();
+  const std::vector<double> alphas =
+      options.full ? std::vector<double>{1e2, 1e3, 1e4, 1e5} : std::vector<double>{1e2, 1e3};
+  Progress progress("alpha sweep", 2 * static_cast<int>(alphas.size()));
+  for (Model m : {Model::xia, Model::xia_isotropic})
+    for (double a : alphas) {
+      const AlphaPoint pt = converged_point(base, exact, m, a, default_ladder(a, options.full), 0.0,
+                                            /*need_steady=*/false);
+      sweep.push_back(pt.to_json());
+      const std::string what = std::string(to_string(m)) + " alpha " + fmt(a) + ": error " +
+                               fmt(pt.err, 3) + " (" + pt.verdict + ")";
+      if (options.full)
+        progress.step(what);
+      else
+        res.note(what);
+    }
   res.convergence()["alpha"] = sweep;
-  res.check_at_most("beyond_xia_amplitude_error_decreases_1e2_to_1e5", amp_err.back(),
-                    amp_err.front(), Kind::quantitative,
-                    "relative amplitude error " + fmt(amp_err.front(), 3) + " at alpha 1e2, " +
-                        fmt(amp_err.back(), 3) + " at 1e5");
 
   // Stick intervals in the window, exact and Xia.
   const StopCounts ce = stop_counts(exact), cx = stop_counts(xia), ci = stop_counts(iso);
   res.note("stops in the window: exact " + fmt(ce.whole) + ", xia " + fmt(cx.whole) +
            ", isotropic " + fmt(ci.whole) + "; stick fraction exact " +
            fmt(exact.an.stick_fraction) + ", xia " + fmt(xia.an.stick_fraction));
-  res.claim("Time-series forcing is handled", "'or even time series' (Section 1)",
-            "exact and Xia's models run the CSV series on both axes; the exact run meets the "
-            "harmonic sum it was sampled from to " +
-                fmt(d_cubic, 3) + " and the energy balance to " + fmt(std::abs(eb.relative()), 3) +
-                "; stops in the last 100 time units: exact " + fmt(ce.whole) + ", Xia " +
-                fmt(cx.whole),
-            d_cubic <= d_linear / 30.0 && exact.sol.ok() ? "reproduced" : "not reproduced",
-            "The forcing interface (value, rate, breakpoints) serves every solver; the event "
-            "solver's breakaway search samples |F_in(t)| - mu_s on any F(t).");
+  res.claim({"Time-series forcing is handled",
+             "'or even time series' (Section 1)",
+             "exact and Xia's models run the CSV series on both axes; the exact run meets the "
+             "harmonic sum it was sampled from to " +
+                 fmt(d_cubic, 3) + " (forcing error " + fmt(e_F, 2) + "), the energy balance to " +
+                 fmt(std::abs(eb.relative()), 3) +
+                 ", the friction law from the motion; stops in "
+                 "the last 100 time units: exact " +
+                 fmt(ce.whole) + ", Xia " + fmt(cx.whole),
+             "The forcing interface (value, rate, breakpoints) serves every solver; the event "
+             "solver's breakaway search samples |F_in(t)| - mu_s on any F(t).",
+             {"beyond_exact_finished", "beyond_exact_solver_is_event_2d",
+              "beyond_cubic_series_vs_harmonic_sum", "beyond_exact_energy_balance_relative",
+              "beyond_exact_friction_law_sliding", "beyond_exact_sticks_within_mu_s",
+              "beyond_exact_breakaway_at_mu_s"}});
 
   // Figures: forcing, orbit, friction locus, stick intervals on a time line.
   DataFile dat(res.out() / "beyond_timeseries.dat");

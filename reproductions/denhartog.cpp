@@ -44,6 +44,12 @@ int reproduce_denhartog(const ReproOptions& options) {
                  "Checked by the periodic residual.");
   const std::vector<double> ratios{0.1, 0.3, 0.5};
   const std::vector<double> Omegas{0.5, 0.7, 1.0, 1.5, 2.0, 3.0};
+  // Tolerance of the amplitude: the 1-D analytic solver's slides are closed forms and the
+  // non-stop orbit is attracting, so after 40 periods its amplitude is Den Hartog's X0 to
+  // round-off times the condition of X0 = mu a1 + sqrt(P^2 - (mu a2/Omega)^2): near the boundary
+  // the square root loses digits (measured at most 2.7e-13 over the table); 1e-11.
+  constexpr double tol_amplitude = 1e-11;
+  std::vector<std::string> table_checks;
   DataFile d(res.out() / "denhartog.dat");
   std::vector<int> blocks;
   json rows = json::array();
@@ -67,13 +73,17 @@ int reproduce_denhartog(const ReproOptions& options) {
            {"stops_per_period", stop_counts(run_).whole}});
       const std::string name = "denhartog_Omega_" + fmt(Om) + "_r_" + fmt(r);
       if (dh.exists) {
-        add_stability(res, name, run_); // issue 15: the in-line block against the closed form
-        res.check(name + "_amplitude", rel_err(A, dh.amplitude), 0.0, 1e-8, Kind::quantitative,
+        add_stability(res, name, run_); // the in-line block against the closed form
+        table_checks.push_back(name + "_amplitude");
+        table_checks.push_back(name + "_no_stops");
+        res.check(name + "_amplitude", rel_err(A, dh.amplitude), 0.0, tol_amplitude,
+                  Kind::quantitative,
                   "exact 1-D run (" + run_.sol.solver +
                       ") against Den Hartog's X0 = " + fmt(dh.amplitude, 12) + ", relative");
         res.check(name + "_no_stops", stop_counts(run_).whole, 0.0, 0.0, Kind::quantitative,
                   "the non-stop solution has no stick interval");
       } else {
+        table_checks.push_back(name + "_stops_where_formula_fails");
         res.check_at_least(
             name + "_stops_where_formula_fails", stop_counts(run_).whole, 1.0, Kind::quantitative,
             "Den Hartog's condition '" + std::string(reference::to_string(dh.failed_condition)) +
@@ -94,10 +104,14 @@ int reproduce_denhartog(const ReproOptions& options) {
     d.row({r["Omega"].get<double>(), r["mu_over_beta"].get<double>(),
            r["exists"].get<bool>() ? 1.0 : 0.0});
   d.write();
+  // The boundary values are published to four digits (docs/physics.md, Den Hartog): the
+  // tolerance is half a unit of the last digit.
   res.check("denhartog_boundary_Omega_0.7", reference::den_hartog_boundary(0.7, 0.5), 0.4142, 5e-5,
-            Kind::quantitative, "PHYSICS.md: 0.4142 at (Omega 0.7, xi 0.5)");
+            Kind::quantitative, "docs/physics.md (Den Hartog): 0.4142 at (Omega 0.7, xi 0.5)");
   res.check("denhartog_boundary_Omega_1", reference::den_hartog_boundary(1.0, 0.5), 0.5367, 5e-5,
-            Kind::quantitative, "PHYSICS.md: 0.5367 at (Omega 1, xi 0.5)");
+            Kind::quantitative, "docs/physics.md (Den Hartog): 0.5367 at (Omega 1, xi 0.5)");
+  table_checks.push_back("denhartog_boundary_Omega_0.7");
+  table_checks.push_back("denhartog_boundary_Omega_1");
 
   // Fig. 4 reduced to its line.
   const Scene f4 = with_model(load_scene(options, "fig4.toml"), Model::exact);
@@ -106,20 +120,27 @@ int reproduce_denhartog(const ReproOptions& options) {
   const Run r1 = run("fig4 line", one_d(bz, 0.7, 0.5, 0.4));
   const auto ts = reference::two_stop({bz, 0.7, 0.5, 0.4, 0.4});
   const double Z2 = std::hypot(r2.an.max_abs_x, r2.an.max_abs_y);
-  res.check("denhartog_fig4_line_vs_1d", rel_err(Z2, r1.an.max_abs_x), 0.0, 1e-10,
+  // The same 1-D analytic solver in two frames (along the line of the 2-D scene, and on the x
+  // axis): round-off of the rotation, 1e-13 (measured 6.7e-15). Against the shooting Z: its
+  // acceptance residual 1e-12 (reference/src/two_stop.cpp).
+  res.check("denhartog_fig4_line_vs_1d", rel_err(Z2, r1.an.max_abs_x), 0.0, 1e-13,
             Kind::quantitative,
             "Fig. 4 (2-D, " + r2.sol.solver +
                 ") amplitude along the line against the 1-D run "
                 "with beta_z = sqrt(0.4^2 + 0.2^2)");
   res.check("denhartog_fig4_line_vs_two_stop", rel_err(r1.an.max_abs_x, ts.stick_position), 0.0,
-            1e-8, Kind::quantitative, "the 1-D run against the two-stop shooting Z");
-  res.claim("The collinear 2-D problem is the 1-D oscillator of Eq. (32)", "Eq. (32)",
-            "Fig. 4 amplitude " + fmt(Z2, 12) + " = 1-D " + fmt(r1.an.max_abs_x, 12) +
-                " = two-stop Z " + fmt(ts.stick_position, 12),
-            "reproduced", "Rotation invariance of the exact law.");
-  res.claim("Den Hartog's non-stop solution (1-D, Section 5.1)", "closed form [6]",
-            "exact 1-D runs match X0 to 1e-8 wherever it exists; stops wherever it does not",
-            "reproduced", "See the table: rows with exists = false have stops.");
+            1e-12, Kind::quantitative, "the 1-D run against the two-stop shooting Z");
+  res.claim({"The collinear 2-D problem is the 1-D oscillator of Eq. (32)",
+             "Eq. (32)",
+             "Fig. 4 amplitude " + fmt(Z2, 12) + " = 1-D " + fmt(r1.an.max_abs_x, 12) +
+                 " = two-stop Z " + fmt(ts.stick_position, 12),
+             "Rotation invariance of the exact law.",
+             {"denhartog_fig4_line_vs_1d", "denhartog_fig4_line_vs_two_stop"}});
+  res.claim({"Den Hartog's non-stop solution (1-D, Section 5.1)", "closed form [6]",
+             "exact 1-D runs match X0 to " + fmt(tol_amplitude, 1) +
+                 " wherever it exists, without a stop; stops wherever it does not; the boundary "
+                 "matches its published values",
+             "See the table: rows with exists = false have stops.", table_checks});
   res.extra()["amplitude_table"] = rows;
   res.extra()["boundary"] = boundary;
   std::ostringstream gp;

@@ -1,6 +1,7 @@
 // Fig. 6: equal frequencies, phi_y = pi/4 (Omega 0.2, beta 0.5, xi 1): the paper reports an
 // elliptic orbit with two stops per cycle and a friction locus split into two arcs with a gap
 // around F_mu_y = 0.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -22,8 +23,10 @@ json locus_gaps(const Run& r, int& straddling_Fy0) {
   for (int j = 0; j <= 20000; ++j) {
     const double t = w.begin + w.length() * j / 20000;
     const State s = interpolate(r.sol, t);
-    if (norm(velocity(s)) <= r.an.stick_speed) continue; // exact: > 0
-    const Vec2 f = friction_at(r.scene, t, s).friction;
+    // exact: > 0; the sliding friction's direction is that of v (the law, verified from the
+    // motion by fig6_exact_friction_law_sliding)
+    if (norm(velocity(s)) <= r.an.stick_speed) continue;
+    const Vec2 f = velocity(s);
     const double a = std::atan2(f.y, f.x) + std::numbers::pi; // [0, 2 pi]
     seen[std::min(bins - 1, static_cast<int>(a / (2 * std::numbers::pi) * bins))] = true;
   }
@@ -84,37 +87,54 @@ int reproduce_fig6(const ReproOptions& options) {
             "Xia's model, alpha 1e3, threshold 1e-3 of the peak speed");
   res.check("fig6_xia_isotropic_stops_per_cycle", ci.whole, 2.0, 0.0, Kind::claim,
             "isotropic variant");
-  const bool ell = E.an.shape.orbit == "ellipse";
+  res.check("fig6_exact_stop_count_two_ways", ce.whole, E.an.stops_per_period, 0.0,
+            Kind::quantitative,
+            "the reproduction's count of the stick intervals beginning in the last period "
+            "against the analysis' stops_per_period (two counts of the same intervals)");
   res.note("exact orbit " + E.an.shape.orbit + ", ellipse residual " +
            fmt(E.an.shape.ellipse_residual, 4) + ", axis ratio " + fmt(E.an.shape.axis_ratio, 4));
-  res.discrepancy("fig6_exact_orbit_is_ellipse", ell ? 1.0 : 0.0, 0.0, 0.0,
-                  "the classifier's criterion (best conic an ellipse and every point within 1e-3 "
-                  "of the orbit size from it): the exact orbit is '" +
-                      E.an.shape.orbit + "', its largest distance from the best-fit ellipse " +
-                      fmt(E.an.shape.ellipse_residual, 3) +
-                      " of its size; the stick phases put corners into the orbit.");
-  res.discrepancy("fig6_exact_ellipse_residual", E.an.shape.ellipse_residual, 0.033, 0.003,
-                  "pinned: the exact orbit's distance from the best ellipse, ~3.3% of its size "
-                  "(measured 0.0330)");
-  res.claim("The orbit is elliptic", "ellipse",
-            "exact: '" + E.an.shape.orbit + "' - best-fit ellipse residual " +
-                fmt(E.an.shape.ellipse_residual, 3) + " (axis ratio " +
-                fmt(E.an.shape.axis_ratio, 3) + "); Xia: '" + S.xia.an.shape.orbit + "' residual " +
-                fmt(S.xia.an.shape.ellipse_residual, 3),
-            "documented discrepancy",
-            "Ellipse-like to the eye, but not an ellipse: each stop freezes the mass while the "
-            "forcing turns on, so the orbit has two corners (the stick points) and deviates from "
-            "every ellipse by about 3% of its size. Only a motion without stops (like Fig. 5's "
-            "circle) is an exact conic.");
-  res.claim("Two stops per cycle", "2",
-            "exact " + fmt(ce.whole) + ", Xia " + fmt(cx.whole) + ", isotropic " + fmt(ci.whole),
-            "reproduced", "Two stick intervals of positive length per forcing period.");
+  // Not an ellipse, shown two ways. (1) The orbit has corners at the stick points: the mass
+  // arrives along one direction and, after the forcing has turned during the stick, leaves
+  // along F_in at the breakaway. Read at states of 1e-2 and 1e-3 of the peak speed (the smaller
+  // corner of the two), it must exceed 0.1 rad, far above how much the direction turns between
+  // those states and the stick point. (2) The best-fit ellipse misses the orbit by 10 times the
+  // classifier's threshold 1e-3 of the orbit size.
+  const double corner = std::min(orbit_corner(E, 1e-2), orbit_corner(E, 1e-3));
+  res.note("smallest corner at a stick point: " + fmt(corner, 4) + " rad (speeds 1e-2: " +
+           fmt(orbit_corner(E, 1e-2), 4) + ", 1e-3: " + fmt(orbit_corner(E, 1e-3), 4) + ")");
+  res.check_at_least("fig6_exact_corner_at_stick_points", corner, 0.1, Kind::claim,
+                     "the smallest angle between the arrival and the departure direction at a "
+                     "stick point, folded into [0, pi/2]: an ellipse has none");
+  res.check_at_least("fig6_exact_ellipse_residual_far_above_threshold", E.an.shape.ellipse_residual,
+                     1e-2, Kind::claim,
+                     "largest distance of the exact orbit from its best-fit ellipse, relative to "
+                     "the orbit size: at least 10x the classifier's ellipse threshold 1e-3");
+  res.pin("fig6_exact_ellipse_residual", E.an.shape.ellipse_residual, 0.0330, 0.003,
+          "the exact orbit's distance from its best ellipse, measured 0.0330 of its size");
+  res.claim(
+      {"The orbit is elliptic",
+       "ellipse",
+       "exact: '" + E.an.shape.orbit + "' - corners of " + fmt(corner, 3) +
+           " rad and more at the stick points; best-fit ellipse residual " +
+           fmt(E.an.shape.ellipse_residual, 3) + " (axis ratio " + fmt(E.an.shape.axis_ratio, 3) +
+           "); Xia: '" + S.xia.an.shape.orbit + "' residual " +
+           fmt(S.xia.an.shape.ellipse_residual, 3),
+       "Ellipse-like to the eye, but not an ellipse: each stop freezes the mass while the "
+       "forcing turns on, so the orbit has two corners (the stick points) and deviates from "
+       "every ellipse by about 3% of its size. Only a motion without stops (like Fig. 5's "
+       "circle) is an exact conic.",
+       {"fig6_exact_corner_at_stick_points", "fig6_exact_ellipse_residual_far_above_threshold"},
+       false});
+  res.claim({"Two stops per cycle",
+             "2",
+             "exact " + fmt(ce.whole) + ", Xia " + fmt(cx.whole) + ", isotropic " + fmt(ci.whole),
+             "Two stick intervals of positive length per forcing period, each a true stick: the "
+             "mass at rest, the input force within mu_s, the breakaway when it reaches mu_s (all "
+             "read from the motion).",
+             {"fig6_exact_stops_per_cycle", "fig6_exact_stop_count_two_ways",
+              "fig6_exact_at_rest_in_sticks", "fig6_exact_sticks_within_mu_s",
+              "fig6_exact_breakaway_at_mu_s"}});
 
-  const Locus le = friction_locus(E);
-  res.check("fig6_exact_friction_on_limit_sliding", le.slide_max_dev, 0.0, 1e-12, Kind::claim,
-            "the acting friction lies on the limiting circle while sliding");
-  res.check_at_most("fig6_exact_friction_inside_stuck", le.stuck_max, 0.4 * (1 + 1e-12),
-                    Kind::claim, "and inside it while stuck (on it only at the breakaway)");
   int straddle = 0;
   const json gaps = locus_gaps(E, straddle);
   res.extra()["friction_locus_gaps"] = gaps;
@@ -124,14 +144,15 @@ int reproduce_fig6(const ReproOptions& options) {
   res.check("fig6_exact_gaps_around_F_mu_y_0", straddle, 2.0, 0.0, Kind::claim,
             "each gap (the directions the sliding friction never takes) contains a direction "
             "with F_mu_y = 0 (theta = 0 or pi)");
-  res.claim("The friction locus is the circle split into two arcs with a gap around F_mu_y = 0",
-            "two arcs, gaps around F_mu_y = 0",
-            std::to_string(gaps.size()) + " gaps, " + std::to_string(straddle) +
-                " of them crossing F_mu_y = 0; sliding on the circle to " +
-                fmt(le.slide_max_dev, 2) + ", stuck inside (max " + fmt(le.stuck_max, 6) + ")",
-            straddle == 2 && gaps.size() == 2 ? "reproduced" : "not reproduced",
-            "While stuck the friction equals the input force, inside the circle; it leaves "
-            "the circle at the stop and returns at the breakaway.");
+  res.claim({"The friction locus is the circle split into two arcs with a gap around F_mu_y = 0",
+             "two arcs, gaps around F_mu_y = 0",
+             std::to_string(gaps.size()) + " gaps, " + std::to_string(straddle) +
+                 " of them crossing F_mu_y = 0; sliding friction on the circle (from the motion), "
+                 "inside it while stuck",
+             "While stuck the friction equals the input force, inside the circle; it leaves "
+             "the circle at the stop and returns at the breakaway.",
+             {"fig6_exact_friction_locus_arcs", "fig6_exact_gaps_around_F_mu_y_0",
+              "fig6_exact_friction_law_sliding", "fig6_exact_sticks_within_mu_s"}});
   res.extra()["stops"] = {
       {"exact", stop_json(ce)}, {"xia", stop_json(cx)}, {"xia_isotropic", stop_json(ci)}};
   res.readings()["fig6"] = reading_comparison(S);
@@ -144,7 +165,7 @@ int reproduce_fig6(const ReproOptions& options) {
                "Fig. 6: displacements, phase diagrams, orbit (ellipse-like with two corners at "
                "the stick points), friction locus (two arcs of the limit circle and the stuck "
                "phases inside), friction direction angle, |F_mu|.");
-  convergence_study(res, "fig6", load_scene(options, "fig6.toml"), E, alpha, 2.0);
+  convergence_study(res, "fig6", load_scene(options, "fig6.toml"), E, alpha, 2.0, 4.0);
   return res.finish();
 }
 

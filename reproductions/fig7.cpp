@@ -4,7 +4,7 @@
 // of each velocity component alone) in the common period T and test four readings side by side:
 //   A  whole-mass stops per period;
 //   B  component stops per period (x' alone, y' alone);
-//   C  whole-mass stops per forcing cycle of each axis (PHYSICS.md item 11);
+//   C  whole-mass stops per forcing cycle of each axis (docs/physics.md, errata 11);
 //   D  component stops per forcing cycle of its own axis.
 #include <cmath>
 #include <numbers>
@@ -48,9 +48,6 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
                  {"xia_isotropic", readings_json(i)},
                  {"xia_literal_rk4", readings_json(l)}};
   const std::string p = "fig7_" + side;
-  auto matches = [&](double a, double b) {
-    return std::abs(a - px) <= 1e-9 && std::abs(b - py) <= 1e-9;
-  };
   res.note(side + " readings (exact): A " + fmt(e.A) + ", B " + pair(e.Bx, e.By) + ", C " +
            pair(e.Cx, e.Cy) + ", D " + pair(e.Dx, e.Dy) + "; xia: A " + fmt(x.A) + ", B " +
            pair(x.Bx, x.By) + ", C " + pair(x.Cx, x.Cy) + ", D " + pair(x.Dx, x.Dy));
@@ -63,32 +60,39 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
             "reading C for Xia's model (alpha " + fmt(alpha) + ")");
   res.check(p + "_xia_stops_per_y_cycle_C", x.Cy, py, 1e-12, Kind::claim,
             "reading C for Xia's model");
-  // The other readings, pinned at the exact model's counts we measured (so a change shows).
-  res.discrepancy(p + "_exact_reading_A_whole_per_period", e.A, pinned_A, 0.0,
-                  "reading A (whole-mass stops per period) gives one number, " + fmt(e.A) +
-                      ", not the paper's pair " + pair(px, py));
-  res.discrepancy(p + "_exact_reading_B_x_component_per_period", e.Bx, pinned_A, 0.0,
-                  "reading B: x' alone vanishes " + fmt(e.Bx) + " times per period, not " +
-                      fmt(px));
-  res.discrepancy(p + "_exact_reading_B_y_component_per_period", e.By, pinned_A, 0.0,
-                  "reading B: y' alone vanishes " + fmt(e.By) + " times per period, not " +
-                      fmt(py));
+  res.check(p + "_exact_stop_count_two_ways", e.A, S.exact.an.stops_per_period, 0.0,
+            Kind::quantitative,
+            "the reproduction's count of the stick intervals beginning in the common period "
+            "against the analysis' stops_per_period (two counts of the same intervals)");
+  // The other readings give other numbers; what they give is the program's own output, pinned.
+  res.pin(p + "_exact_reading_A_whole_per_period", e.A, pinned_A, 0.0,
+          "reading A (whole-mass stops per period) gives one number, not the paper's pair " +
+              pair(px, py));
+  res.pin(p + "_exact_reading_B_x_component_per_period", e.Bx, pinned_A, 0.0,
+          "reading B: x' alone vanishes " + fmt(e.Bx) + " times per period, not " + fmt(px));
+  res.pin(p + "_exact_reading_B_y_component_per_period", e.By, pinned_A, 0.0,
+          "reading B: y' alone vanishes " + fmt(e.By) + " times per period, not " + fmt(py));
   res.check_true(p + "_exact_reading_D_matches_C",
                  std::abs(e.Dx - e.Cx) <= 1e-9 && std::abs(e.Dy - e.Cy) <= 1e-9, Kind::claim,
                  "reading D (component stops per own cycle) = " + pair(e.Dx, e.Dy) +
                      " equals reading C for the exact model: both velocity components vanish "
                      "only together here (each stop is a whole-mass stop)");
-  res.claim(side == "left" ? "Two and three stops per cycle (Fig. 7 left)"
-                           : "Two and four stops per cycle along x and y (Fig. 7 right)",
-            pair(px, py),
-            "exact: whole-mass stops per period " + fmt(e.A) + "; per x-cycle / y-cycle (C) " +
-                pair(e.Cx, e.Cy) + "; components per period (B) " + pair(e.Bx, e.By) +
-                "; components per own cycle (D) " + pair(e.Dx, e.Dy) + ". Xia: A " + fmt(x.A) +
-                ", C " + pair(x.Cx, x.Cy) + ", D " + pair(x.Dx, x.Dy),
-            matches(e.Cx, e.Cy) ? "reproduced" : "not reproduced",
-            "The paper's numbers are the whole-mass stops in the common period divided by the "
-            "number of forcing cycles of each axis in it (reading C, PHYSICS.md item 11); they "
-            "are not counts of distinct stops of each velocity component.");
+  res.claim({side == "left" ? "Two and three stops per cycle (Fig. 7 left)"
+                            : "Two and four stops per cycle along x and y (Fig. 7 right)",
+             pair(px, py),
+             "exact: whole-mass stops per period " + fmt(e.A) + "; per x-cycle / y-cycle (C) " +
+                 pair(e.Cx, e.Cy) + "; components per period (B) " + pair(e.Bx, e.By) +
+                 "; components per own cycle (D) " + pair(e.Dx, e.Dy) + ". Xia: A " + fmt(x.A) +
+                 ", C " + pair(x.Cx, x.Cy) + ", D " + pair(x.Dx, x.Dy),
+             "The paper's numbers are the whole-mass stops in the common period divided by the "
+             "number of forcing cycles of each axis in it (reading C, docs/physics.md, errata "
+             "11), at every phase phi_y tried; they are not counts of distinct stops of each "
+             "velocity component. Each counted stop is a true stick (at rest, |F_in| <= mu_s, "
+             "breakaway at mu_s, read from the motion).",
+             {p + "_exact_stops_per_x_cycle_C", p + "_exact_stops_per_y_cycle_C",
+              p + "_exact_stop_count_two_ways", p + "_exact_at_rest_in_sticks",
+              p + "_exact_sticks_within_mu_s", p + "_exact_breakaway_at_mu_s",
+              p + "_paper_pair_at_every_phase"}});
   res.readings()["fig7_" + side] = reading_comparison(S);
   scene_panels(res, S, "fig7_" + side,
                "Fig. 7 " + side + ": {/Symbol W}_x = 0.3, {/Symbol W}_y = " +
@@ -98,12 +102,12 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
                    "friction direction angle and |F_mu| over the common period; exact, Xia alpha "
                    "1e3 and isotropic overlaid.");
   if (side == "left")
-    convergence_study(res, "fig7", load_scene(res.options(), file), S.exact, alpha, 1.0);
+    convergence_study(res, "fig7", load_scene(res.options(), file), S.exact, alpha, 1.0, 4.0);
 }
 
-// The phases are not in the caption (PHYSICS.md item 10). With Omega_x != Omega_y a shift of time
-// changes both, so the steady orbits form a one-parameter family: phi_y swept with phi_x = 0
-// covers it. The exact model's reading-C counts per phase (no expectation: a measurement of what
+// The phases are not in the caption (docs/physics.md, errata 10). With Omega_x != Omega_y a shift
+// of time changes both, so the steady orbits form a one-parameter family: phi_y swept with phi_x =
+// 0 covers it. The exact model's reading-C counts per phase (no expectation: a measurement of what
 // the unstated phases could change).
 json phase_sweep(Results& res, const std::string& side, const std::string& file, double px,
                  double py, std::string& summary) {
@@ -135,6 +139,10 @@ json phase_sweep(Results& res, const std::string& side, const std::string& file,
            pair(px, py) + " at " + std::to_string(same) + " of " + std::to_string(n) + " phases");
   summary = "reading C at phi_y = " + summary + " (" + std::to_string(same) + " of " +
             std::to_string(n) + " phases give the paper's " + pair(px, py) + ")";
+  res.check("fig7_" + side + "_paper_pair_at_every_phase", same, n, 0.0, Kind::claim,
+            "phases not in the caption: reading C of the exact model gives the paper's " +
+                pair(px, py) + " at " + std::to_string(same) + " of the " + std::to_string(n) +
+                " phases phi_y = k pi/4 (every run finished)");
   return rows;
 }
 
@@ -157,7 +165,7 @@ int reproduce_fig7(const ReproOptions& options) {
       {"left", phase_sweep(res, "left", "fig7_left.toml", 2, 3, left_sweep)},
       {"right", phase_sweep(res, "right", "fig7_right.toml", 2, 4, right_sweep)}};
   res.assumption("phases", {{"phi_x", 0.0}, {"phi_y", 0.0}},
-                 "Not in the caption; zero as in Section 5.3 (PHYSICS.md item 10).",
+                 "Not in the caption; zero as in Section 5.3 (docs/physics.md, errata 10).",
                  "Swept with the exact model (phi_x = 0; with unequal frequencies phi_y alone "
                  "spans the steady orbits; results.json phase_sensitivity). Left: " +
                      left_sweep + ". Right: " + right_sweep + ".");
@@ -167,9 +175,10 @@ int reproduce_fig7(const ReproOptions& options) {
   res.assumption("alpha", alpha,
                  "Not in the paper; 1e3 gives the exact stop counts (convergence study).",
                  "The alpha sweep of the convergence study lists the stop count per alpha.");
-  res.assumption("stop threshold (Xia)", "speed < 1e-3 of the peak speed for >= 1e-3 T",
-                 "PHYSICS.md item 9: a smooth model never has v == 0; the analysis' default.",
-                 "The exact model needs no threshold (v == 0 exactly).");
+  res.assumption(
+      "stop threshold (Xia)", "speed < 1e-3 of the peak speed for >= 1e-3 T",
+      "docs/physics.md, errata 9: a smooth model never has v == 0; the analysis' default.",
+      "The exact model needs no threshold (v == 0 exactly).");
   json table = json::object();
   one_side(res, "left", "fig7_left.toml", 2, 3, 6, alpha, table); // 6 stops in T = 20 pi (measured)
   one_side(res, "right", "fig7_right.toml", 2, 4, 4, alpha, table); // 4 in T = 2 pi/0.15 (measured)

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "alpha_points.hpp"
 #include "coulomb2d/output.hpp"
 #include "coulomb2d/outputs/run_program.hpp"
 #include "coulomb2d/scene_file.hpp"
@@ -68,7 +69,12 @@ Results::Results(std::string figure, std::string title, std::string caption, std
 bool Results::record(const std::string& name, double value, double expected, const std::string& tol,
                      double tol_value, const std::string& verdict, Kind kind,
                      const std::string& note) {
-  const bool ok = verdict != "fail";
+  bool ok = verdict != "fail";
+  for (const auto& c : checks_)
+    if (c["name"] == name) { // claims name checks: a name must be unique
+      std::cout << "# error: check name recorded twice: " << name << '\n';
+      ok = false;
+    }
   (ok ? passed_ : failed_)++;
   std::cout << name << ' ' << fmt(value, 10) << ' ' << tol << ' ' << verdict << '\n';
   checks_.push_back({{"name", name},
@@ -105,22 +111,68 @@ bool Results::check_true(const std::string& name, bool value, Kind kind, const s
   return check(name, value ? 1.0 : 0.0, 1.0, 0.0, kind, note);
 }
 
-bool Results::discrepancy(const std::string& name, double value, double pinned, double tolerance,
-                          const std::string& note) {
-  const bool same = std::abs(value - pinned) <= tolerance;
-  return record(name, value, pinned, fmt(tolerance, 3), tolerance,
-                same ? "documented-discrepancy" : "fail", Kind::claim, note);
+bool Results::pin(const std::string& name, double value, double pinned, double tolerance,
+                  const std::string& note) {
+  const bool held = std::abs(value - pinned) <= tolerance; // NaN moves
+  if (!held) ++pins_moved_;
+  std::cout << "pin " << name << ' ' << fmt(value, 10) << " pinned " << fmt(pinned, 10) << " +- "
+            << fmt(tolerance, 3) << ' ' << (held ? "held" : "MOVED") << '\n';
+  pins_.push_back({{"name", name},
+                   {"value", num(value)},
+                   {"pinned", num(pinned)},
+                   {"tolerance", num(tolerance)},
+                   {"status", held ? "held" : "moved"},
+                   {"note", note}});
+  return held;
 }
 
-void Results::claim(const std::string& claim, const std::string& paper, const std::string& ours,
-                    const std::string& verdict, const std::string& explanation) {
-  claims_.push_back({{"claim", claim},
-                     {"paper", paper},
-                     {"ours", ours},
-                     {"verdict", verdict},
-                     {"explanation", explanation}});
-  std::cout << "# claim: " << claim << " -- " << verdict << " (paper: " << paper
-            << "; ours: " << ours << ")\n";
+void Results::claim(Claim c) {
+  pending_claims_.push_back(std::move(c));
+}
+
+bool Results::passed(const std::string& name) const {
+  for (const auto& c : checks_)
+    if (c["name"] == name) return c["verdict"] == "pass";
+  return false;
+}
+
+void Results::settle_claims() {
+  for (const Claim& c : pending_claims_) {
+    json evidence = json::array(), failing = json::array();
+    for (const std::string& name : c.checks) {
+      const json* found = nullptr;
+      for (const auto& k : checks_)
+        if (k["name"] == name) found = &k;
+      if (!found) {
+        failing.push_back(name + " (not recorded)");
+        evidence.push_back({{"name", name}, {"verdict", "missing"}});
+        continue;
+      }
+      evidence.push_back({{"name", name}, {"verdict", (*found)["verdict"]}});
+      if ((*found)["verdict"] != "pass") failing.push_back(name);
+    }
+    std::string verdict;
+    if (c.checks.empty())
+      verdict = "fail"; // a claim that rests on no check is not a finding
+    else if (failing.empty())
+      verdict = c.paper_holds ? "reproduced" : "documented discrepancy";
+    else
+      verdict = "fail";
+    if (c.checks.empty()) failing.push_back("(the claim names no check)");
+    if (verdict == "fail") ++claims_failed_;
+    claims_.push_back({{"claim", c.claim},
+                       {"paper", c.paper},
+                       {"ours", c.ours},
+                       {"verdict", verdict},
+                       {"explanation", c.explanation},
+                       {"paper_statement_holds", c.paper_holds},
+                       {"checks", evidence},
+                       {"failed_checks", failing}});
+    std::cout << "# claim: " << c.claim << " -- " << verdict;
+    if (!failing.empty()) std::cout << " (failed: " << failing.dump() << ")";
+    std::cout << " (paper: " << c.paper << "; ours: " << c.ours << ")\n";
+  }
+  pending_claims_.clear();
 }
 
 void Results::assumption(const std::string& name, const json& value, const std::string& why,
@@ -137,7 +189,21 @@ void Results::note(const std::string& line) {
   std::cout << "# " << line << '\n';
 }
 
+Progress::Progress(std::string study, int total)
+    : study_(std::move(study)), total_(total), start_(std::chrono::steady_clock::now()) {}
+
+void Progress::step(const std::string& what) {
+  ++done_;
+  const double secs = seconds_since(start_);
+  std::cout << "# [" << study_ << " " << done_ << "/" << total_ << "] " << what << ", "
+            << fmt(secs, 3) << " s elapsed";
+  if (done_ < total_)
+    std::cout << ", about " << fmt(secs / done_ * (total_ - done_), 2) << " s remaining";
+  std::cout << std::endl;
+}
+
 int Results::finish() {
+  settle_claims();
   const double secs = seconds_since(start_);
   // The folder the user named (not its staging folder), as valid UTF-8: a Latin-1 path is written
   // with U+FFFD in place of its invalid bytes, and results.json says so.
@@ -156,12 +222,15 @@ int Results::finish() {
             {"assumptions", assumptions_},
             {"checks", checks_},
             {"claims", claims_},
+            {"regression_pins", pins_},
             {"figures", figures_},
             {"convergence", convergence_},
             {"readings", readings_},
             {"timing_seconds", secs},
             {"passed", passed_},
-            {"failed", failed_}};
+            {"failed", failed_},
+            {"claims_failed", claims_failed_},
+            {"pins_moved", pins_moved_}};
   for (auto& [k, v] : extra_.items()) j[k] = v;
   if (replaced) j["replaced_invalid_utf8"] = json::array({"command"});
   // Written into the output folder, which is a staging folder swapped in whole afterwards
@@ -175,8 +244,14 @@ int Results::finish() {
   }
   std::cout << "# time " << fmt(secs, 3) << " s; results: " << (dest / "results.json").string()
             << '\n';
+  if (!pins_.empty())
+    std::cout << "# regression pins: " << pins_.size() - pins_moved_ << " held, " << pins_moved_
+              << " moved (pins decide no verdict)\n";
+  if (!claims_.empty())
+    std::cout << "# claims: " << claims_.size() - claims_failed_ << " earned, " << claims_failed_
+              << " failed\n";
   std::cout << passed_ << " passed, " << failed_ << " failed\n";
-  return failed_ == 0 ? 0 : 1;
+  return failed_ == 0 && claims_failed_ == 0 && pins_moved_ == 0 ? 0 : 1;
 }
 
 // ---- scenes and runs -------------------------------------------------------------------------
@@ -201,6 +276,22 @@ Run run(const std::string& label, const Scene& scene, double keep_periods) {
   o.record_from = std::max(0.0, run_duration(scene) - keep_periods * T);
   const auto t0 = std::chrono::steady_clock::now();
   r.sol = solve(scene, o);
+  r.seconds = seconds_since(t0);
+  r.an = analyse(scene, r.sol);
+  return r;
+}
+
+Run run_event_2d(const std::string& label, Scene scene, double keep_periods) {
+  scene.run.model = Model::exact;
+  scene.run.method = Method::event;
+  Run r;
+  r.label = label;
+  r.scene = scene;
+  SolveOptions o;
+  const double T = statistics_period(scene).value_or(run_duration(scene));
+  o.record_from = std::max(0.0, run_duration(scene) - keep_periods * T);
+  const auto t0 = std::chrono::steady_clock::now();
+  r.sol = solve_exact_event(scene, o);
   r.seconds = seconds_since(t0);
   r.an = analyse(scene, r.sol);
   return r;
@@ -414,32 +505,22 @@ json run_row(const Run& r) {
 } // namespace
 
 json alpha_sweep(Results& res, const Scene& base, const Run& exact, Model model,
-                 const std::vector<double>& alphas, Method method) {
+                 const std::vector<double>& alphas, double periods) {
   json rows = json::array();
+  const bool full = res.options().full;
+  Progress progress("alpha sweep " + std::string(to_string(model)),
+                    static_cast<int>(alphas.size()));
   for (double alpha : alphas) {
-    Scene s = with_model(base, model, alpha);
-    s.run.method = method;
-    const Run r = run("alpha " + fmt(alpha), s);
-    const Analysis& a = r.an;
-    json row = run_row(r);
-    row.update({{"alpha", alpha},
-                {"model", std::string(to_string(model))},
-                {"method", std::string(to_string(method))},
-                {"max_abs_x", a.max_abs_x},
-                {"max_abs_y", a.max_abs_y},
-                {"err_max_abs_x", num(std::abs(a.max_abs_x - exact.an.max_abs_x))},
-                {"err_max_abs_y", num(std::abs(a.max_abs_y - exact.an.max_abs_y))},
-                {"stick_fraction", a.stick_fraction},
-                {"err_stick_fraction", std::abs(a.stick_fraction - exact.an.stick_fraction)},
-                {"stops_per_period", a.stops_per_period},
-                {"err_stops", std::abs(a.stops_per_period - exact.an.stops_per_period)},
-                {"orbit", a.shape.orbit}});
-    rows.push_back(std::move(row));
-    res.note("alpha sweep " + std::string(to_string(model)) + "/" + std::string(to_string(method)) +
-             " alpha " + fmt(alpha) + ": max|x| " + fmt(a.max_abs_x) + " (exact " +
-             fmt(exact.an.max_abs_x) + "), stick " + fmt(a.stick_fraction) + " (exact " +
-             fmt(exact.an.stick_fraction) + "), stops " + fmt(a.stops_per_period) + " (exact " +
-             fmt(exact.an.stops_per_period) + "), " + fmt(r.seconds, 3) + " s");
+    const AlphaPoint pt =
+        converged_point(base, exact, model, alpha, default_ladder(alpha, full), periods);
+    rows.push_back(pt.to_json());
+    const std::string what = "alpha " + fmt(alpha) + ": " + pt.method + " rtol " + fmt(pt.rtol, 2) +
+                             ", error " + fmt(pt.err, 3) + " (" + pt.verdict + "), stops " +
+                             fmt(pt.stops) + " (exact " + fmt(exact.an.stops_per_period) + ")";
+    if (full)
+      progress.step(what);
+    else
+      res.note("alpha sweep " + std::string(to_string(model)) + " " + what);
   }
   return rows;
 }
@@ -501,11 +582,21 @@ json convergence_figures(Results& res, const std::string& stem, const json& c) {
     }
     return i;
   };
-  const std::vector<std::string> aerr{"err_max_abs_x", "err_max_abs_y", "err_stick_fraction",
+  // Integrator-converged points and the others apart (an unconverged point is drawn open, never
+  // dropped silently).
+  auto split = [](json rows) {
+    for (auto& r : rows) {
+      const bool ok = r.value("integrator_converged", false);
+      r["err_converged"] = ok ? r["err_amplitude"] : json(nullptr);
+      r["err_unconverged"] = ok ? json(nullptr) : r["err_amplitude"];
+    }
+    return rows;
+  };
+  const std::vector<std::string> aerr{"err_converged", "err_unconverged", "err_stick_fraction",
                                       "err_stops"};
-  const int ia = put("alpha sweep (xia)", c.value("alpha", json::array()), "alpha", aerr);
-  const int iai =
-      put("alpha sweep (xia-isotropic)", c.value("alpha_isotropic", json::array()), "alpha", aerr);
+  const int ia = put("alpha sweep (xia)", split(c.value("alpha", json::array())), "alpha", aerr);
+  const int iai = put("alpha sweep (xia-isotropic)",
+                      split(c.value("alpha_isotropic", json::array())), "alpha", aerr);
   const int ir = put("rk4 on xia vs dt", c.value("dt_rk4", json::array()), "dt",
                      {"err_final_state", "err_max_abs_x"});
   const int im = put("moreau on exact vs dt", c.value("dt_moreau", json::array()), "dt",
@@ -525,13 +616,15 @@ json convergence_figures(Results& res, const std::string& stem, const json& c) {
      << "' noenhanced\n"
      << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\n"
      << "set key bottom left font ',8'\n"
-     << "set title 'Xia vs exact as {/Symbol a} grows'\nset xlabel '{/Symbol a}'\n"
-     << "set ylabel 'error'\n"
-     << "plot " << f << " index " << ia << " u 1:2 w lp pt 7 t 'max|x|', '' index " << ia
-     << " u 1:3 w lp pt 5 t 'max|y|', '' index " << ia
-     << " u 1:4 w lp pt 9 t 'stick fraction', '' index " << ia
-     << " u 1:5 w lp pt 11 t 'stops/period', '' index " << iai
-     << " u 1:2 w lp dt 2 pt 6 t 'max|x| (isotropic)'\n"
+     << "set title 'Xia against the exact law as {/Symbol a} grows'\nset xlabel '{/Symbol a}'\n"
+     << "set ylabel 'max(|{/Symbol D}max|x||, |{/Symbol D}max|y||) vs exact'\n"
+     << "plot " << f << " index " << ia
+     << " u 1:2 w lp pt 7 t 'per-component (converged)', '' index " << ia
+     << " u 1:3 w p pt 6 ps 1.5 t 'per-component (integrator not converged)', '' index " << iai
+     << " u 1:2 w lp pt 5 t 'isotropic (converged)', '' index " << iai
+     << " u 1:3 w p pt 4 ps 1.5 t 'isotropic (not converged)', '' index " << ia
+     << " u 1:4 w lp dt 2 pt 9 t '|{/Symbol D} stick fraction| (per-comp.)'\n"
+     << "set ylabel '|state(t_{end}) - reference|'\n"
      << "set title 'fixed step: final-state error vs dt'\nset xlabel 'dt'\n"
      << "plot " << f << " index " << ir << " u 1:2 w lp pt 7 t 'rk4 on xia (p=" << o("rk4_dt")
      << ")', '' index " << im << " u 1:2 w lp pt 5 t 'moreau on exact (p=" << o("moreau_dt")
@@ -552,49 +645,33 @@ json convergence_figures(Results& res, const std::string& stem, const json& c) {
 }
 
 void convergence_study(Results& res, const std::string& fig, const Scene& scene, const Run& exact,
-                       double alpha, double periods) {
+                       double alpha, double periods, double alpha_periods) {
   const bool full = res.options().full;
   json& c = res.convergence();
-  std::vector<double> alphas = full ? std::vector<double>{10, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7}
-                                    : std::vector<double>{10, 1e2, 1e3, 1e4};
-  // dopri5 needs ~alpha mu steps per unit time once the sech layer is resolved (stiff): above
-  // 1e4 the study switches to rosenbrock4 (measured in the full study: see the seconds column).
-  json rows = json::array();
-  for (double a : alphas) {
-    const Method m = a > 1e4 ? Method::rosenbrock4 : Method::dopri5;
-    for (auto& r : alpha_sweep(res, scene, exact, Model::xia, {a}, m)) rows.push_back(r);
-  }
-  c["alpha"] = rows;
-  json rows_iso = json::array();
-  for (double a : alphas) {
-    const Method m = a > 1e4 ? Method::rosenbrock4 : Method::dopri5;
-    for (auto& r : alpha_sweep(res, scene, exact, Model::xia_isotropic, {a}, m))
-      rows_iso.push_back(r);
-  }
-  c["alpha_isotropic"] = rows_iso;
+  const std::vector<double> alphas = full ? std::vector<double>{10, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7}
+                                          : std::vector<double>{10, 1e2, 1e3};
+  // Every point is integrator-converged or says it is not (alpha_points.hpp); the sweep's runs
+  // are `alpha_periods` long: the transient must have decayed (each run must be steady).
+  c["alpha"] = alpha_sweep(res, scene, exact, Model::xia, alphas, alpha_periods);
+  c["alpha_isotropic"] =
+      alpha_sweep(res, scene, exact, Model::xia_isotropic, alphas, alpha_periods);
   c["alpha_reference"] = {{"solver", exact.sol.solver},
                           {"max_abs_x", exact.an.max_abs_x},
                           {"max_abs_y", exact.an.max_abs_y},
                           {"stick_fraction", exact.an.stick_fraction},
-                          {"stops_per_period", exact.an.stops_per_period}};
-
-  // The error of the steady amplitude must decrease as alpha grows (first against last point).
-  auto ex = column(rows, "err_max_abs_x"), ey = column(rows, "err_max_abs_y");
-  auto es = column(rows, "err_stick_fraction");
-  const double ax = fit_order(alphas, ex), ay = fit_order(alphas, ey), as = fit_order(alphas, es);
-  c["orders"]["alpha_max_abs_x"] = num(ax);
-  c["orders"]["alpha_max_abs_y"] = num(ay);
-  c["orders"]["alpha_stick_fraction"] = num(as);
-  const double e_first = std::max(ex.front(), ey.front()), e_last = std::max(ex.back(), ey.back());
-  res.check_at_most(fig + "_xia_amplitude_error_decreases_with_alpha", e_last, e_first,
-                    Kind::quantitative,
-                    "max(|max|x| - exact|, |max|y| - exact|) at alpha = " + fmt(alphas.back()) +
-                        " against alpha = " + fmt(alphas.front()) + "; fitted slope x " +
-                        fmt(ax, 3) + ", y " + fmt(ay, 3));
-  res.check_at_most(fig + "_xia_stick_fraction_error_decreases_with_alpha", es.back(), es.front(),
-                    Kind::quantitative,
-                    "stick fraction error at the largest alpha against the smallest; slope " +
-                        fmt(as, 3));
+                          {"stops_per_period", exact.an.stops_per_period},
+                          {"sweep_periods", alpha_periods}};
+  for (const char* key : {"alpha", "alpha_isotropic"}) {
+    std::vector<double> a, e;
+    for (const auto& r : c[key])
+      if (r["integrator_converged"].get<bool>() && r["err_amplitude"].is_number()) {
+        a.push_back(r["alpha"].get<double>());
+        e.push_back(r["err_amplitude"].get<double>());
+      }
+    const RateFit f = fit_rate(a, e);
+    c["orders"][std::string(key) + "_amplitude"] = {
+        {"slope", num(f.slope)}, {"stderr", num(f.stderr_slope)}, {"points", f.points}};
+  }
 
   // Step sweeps over a short run from the scene's start (error of the state at t_end).
   Scene xs = with_model(scene, Model::xia, alpha);

@@ -30,8 +30,29 @@ fs::path default_scenes_dir();
 
 enum class Kind { claim, quantitative };
 
-/// Records checks, claims, assumptions, scenes, figures; prints each check as
+/// A claim of the paper and the checks it rests on. Its verdict is computed from those checks
+/// when the results are finished, never typed: `reproduced` (or `documented discrepancy` when
+/// the checks establish that the paper's statement does not hold, paper_holds = false) only if
+/// every named check was recorded and passed; otherwise `fail`, with the failing checks listed.
+struct Claim {
+  std::string claim;               ///< the paper's statement, short
+  std::string paper;               ///< what the paper says or shows
+  std::string ours;                ///< what we measured (numbers in words)
+  std::string explanation;         ///< why, in a sentence or two
+  std::vector<std::string> checks; ///< names of the evidence checks it rests on
+  bool paper_holds = true;         ///< false: the checks establish a discrepancy with the paper
+};
+
+/// Records checks, claims, regression pins, assumptions, scenes, figures; prints each check as
 /// `name value tolerance verdict` and finishes with results.json and `N passed, M failed`.
+///
+/// Two kinds of numbers are kept apart:
+///  * evidence checks (check, check_at_most, check_at_least, check_true): a value against a
+///    closed form, an invariant or an independent computation, with a derived tolerance. Claims
+///    name them and their verdicts follow from them.
+///  * regression pins (pin): the program's own earlier output, pinned so that a change shows.
+///    A pin never decides a verdict; a pin that moved is reported (and makes the exit code 1, as
+///    a regression test would) but no claim changes because of it.
 class Results {
 public:
   Results(std::string figure, std::string title, std::string caption, std::string summary,
@@ -48,13 +69,15 @@ public:
                       const std::string& note);
   /// A boolean expectation (value 1/0, expected 1).
   bool check_true(const std::string& name, bool value, Kind kind, const std::string& note);
-  /// A claim the exact model does not support, pinned: `documented-discrepancy` while
-  /// |value - pinned| <= tolerance (the outcome we measured), fail as soon as it changes.
-  bool discrepancy(const std::string& name, double value, double pinned, double tolerance,
-                   const std::string& note);
+  /// A regression pin: |value - pinned| <= tolerance is `held`, else `moved`. Kept in
+  /// results.json's "regression_pins", never in "checks", never named by a claim.
+  bool pin(const std::string& name, double value, double pinned, double tolerance,
+           const std::string& note);
 
-  void claim(const std::string& claim, const std::string& paper, const std::string& ours,
-             const std::string& verdict, const std::string& explanation);
+  /// A claim; its verdict is computed in finish() from the checks it names.
+  void claim(Claim c);
+  /// True when a check of that name was recorded and passed (so far).
+  bool passed(const std::string& name) const;
   void assumption(const std::string& name, const json& value, const std::string& why,
                   const std::string& sensitivity);
   void scene(const json& entry) { scenes_.push_back(entry); }
@@ -66,18 +89,35 @@ public:
   const fs::path& out() const { return options_.out; }
   void note(const std::string& line); ///< an informational line on stdout
 
-  /// Writes results.json, prints `N passed, M failed`; returns the exit code (0 when none failed).
+  /// Computes the claims' verdicts, writes results.json, prints `N passed, M failed` (and the
+  /// pins); returns the exit code (0 when no check failed and no pin moved).
   int finish();
 
 private:
   bool record(const std::string& name, double value, double expected, const std::string& tol,
               double tol_value, const std::string& verdict, Kind kind, const std::string& note);
+  void settle_claims();
   std::string figure_, title_, caption_, summary_;
   ReproOptions options_;
-  json checks_ = json::array(), claims_ = json::array(), assumptions_ = json::array(),
-       scenes_ = json::array(), figures_ = json::array(), convergence_ = json::object(),
-       readings_ = json::object(), extra_ = json::object();
-  int passed_ = 0, failed_ = 0;
+  json checks_ = json::array(), claims_ = json::array(), pins_ = json::array(),
+       assumptions_ = json::array(), scenes_ = json::array(), figures_ = json::array(),
+       convergence_ = json::object(), readings_ = json::object(), extra_ = json::object();
+  std::vector<Claim> pending_claims_;
+  int passed_ = 0, failed_ = 0, claims_failed_ = 0, pins_moved_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Progress of a long study (the --full variants): `# [i/n] what, t s elapsed, about r s
+/// remaining`, flushed at once so that ctest and pipes show it as it happens.
+class Progress {
+public:
+  Progress(std::string study, int total);
+  void step(const std::string& what); ///< the next case is done
+  int total() const { return total_; }
+
+private:
+  std::string study_;
+  int total_, done_ = 0;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -99,6 +139,9 @@ struct Run {
 Scene with_model(Scene scene, Model model, std::optional<double> alpha = std::nullopt);
 /// Solves, keeping only the last `keep_periods` statistics periods, and analyses.
 Run run(const std::string& label, const Scene& scene, double keep_periods = 2.0);
+/// The same with the 2-D event solver of the exact model, whatever the scene (solve() would give
+/// a collinear scene to the 1-D analytic solver): checks of a 1-D reduction need the 2-D answer.
+Run run_event_2d(const std::string& label, Scene scene, double keep_periods = 2.0);
 
 /// The friction locus over the analysis window: acting friction against the limiting circle.
 struct Locus {
@@ -161,20 +204,23 @@ FrictionAt friction_at(const Scene&, double t, const State& s);
 /// Least-squares slope of log(err) against log(h) over the finite, positive errors (NaN if < 2).
 double fit_order(const std::vector<double>& h, const std::vector<double>& err);
 
-/// The alpha sweep: Xia's model against the exact run for each alpha.
+/// The alpha sweep: Xia's model against the exact run for each alpha, each point
+/// integrator-converged or marked as not (alpha_points.hpp); runs of `periods` periods.
 json alpha_sweep(Results&, const Scene& base, const Run& exact, Model model,
-                 const std::vector<double>& alphas, Method method);
+                 const std::vector<double>& alphas, double periods);
 /// Fixed-step or adaptive sweep: error of the final state and of max|x|, max|y| against `ref`
 /// (the same model solved tightly). `param` is "dt" or "rtol".
 json step_sweep(const Scene& base, const Run& ref, Method method, const std::string& param,
                 const std::vector<double>& values);
 /// Plots the alpha sweep and the step sweeps log-log into <stem>.png/svg; returns the figure list.
 json convergence_figures(Results&, const std::string& stem, const json& convergence);
-/// Runs the standard study for a figure: alpha sweep (xia against exact), rk4 vs dt and
-/// dopri5 vs rtol on Xia at `alpha`, moreau vs dt and event vs rtol on the exact model.
-/// Fills results.convergence() and adds checks (error decreases as alpha grows).
+/// Runs the standard study for a figure: the alpha sweep (Xia and its isotropic variant against
+/// the exact run, integrator-converged points, runs of `alpha_periods` periods), rk4 vs dt and
+/// dopri5 vs rtol on Xia at `alpha`, moreau vs dt and event vs rtol on the exact model, over
+/// `periods` periods from the start. Fills results.convergence(); records no check (the figures
+/// and reproductions/alpha_convergence.cpp state what the sweeps establish).
 void convergence_study(Results&, const std::string& fig, const Scene& scene, const Run& exact,
-                       double alpha, double periods);
+                       double alpha, double periods, double alpha_periods);
 
 // ---- numbers -------------------------------------------------------------------------------
 std::string fmt(double v, int precision = 6);

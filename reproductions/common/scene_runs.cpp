@@ -2,7 +2,6 @@
 #include "scene_runs.hpp"
 
 #include "coulomb2d/energy.hpp"
-#include "coulomb2d/input_force.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -104,7 +103,8 @@ void check_invariants(Results& res, const std::string& prefix, const SceneRuns& 
     for (double t1 = r->sol.t_end; t1 - T >= r->sol.t_begin - 1e-9 * T; t1 -= T, ++periods)
       worst = std::max(worst, std::abs(energy_balance(r->scene, r->sol, t1 - T, t1).relative()));
     if (periods == 0) worst = std::nan(""); // fails the check below: no period was recorded
-    const std::string name = prefix + "_" + r->label + "_energy_balance_per_period";
+    const std::string name = prefix + "_" + std::string(to_string(r->scene.run.model)) +
+                             (r == &s.literal ? "_literal" : "") + "_energy_balance_per_period";
     if (r == &s.literal) {
       res.note(name + " " + fmt(worst, 3) + " over " + std::to_string(periods) +
                " periods (rk4 across the sign law: not checked)");
@@ -114,28 +114,75 @@ void check_invariants(Results& res, const std::string& prefix, const SceneRuns& 
                         "max over the recorded periods of |work - dE - dissipation| / scale");
     }
   }
-  // The exact friction law on every sample: |F_mu| <= mu_s, = mu_k while sliding, and no stick
-  // while |F_in| > mu_s (checked at the samples inside every stick interval).
-  const Run& e = s.exact;
-  const double mu_s = e.scene.system.mu_s, mu_k = e.scene.system.mu_k;
-  double over = 0.0, slide_dev = 0.0, stuck_excess = 0.0;
-  for (const Sample& x : e.sol.samples) {
-    const double F = norm(x.friction);
-    over = std::max(over, F - mu_s);
-    if (x.mode == Mode::slip && norm(velocity(x.state)) > 0.0)
-      slide_dev = std::max(slide_dev, std::abs(F - mu_k));
-    if (x.mode == Mode::stick) {
-      const Vec2 F_in = input_force(e.scene.system, e.scene.forcing.value(x.t), position(x.state),
-                                    velocity(x.state));
-      stuck_excess = std::max(stuck_excess, norm(F_in) - mu_s);
-    }
+  check_motion_law(res, prefix + "_exact", s.exact);
+}
+
+MotionLaw check_motion_law(Results& res, const std::string& prefix, const Run& r) {
+  const MotionLaw m = motion_law(r.scene, r.sol, r.an.window);
+  const std::string where = " (" + r.sol.solver + ", last period)";
+  if (m.probes + m.probes_skipped > 0 || r.an.stick_fraction < 1.0) {
+    // At least 16 probes, or the check fails: a law checked at no point is not checked.
+    res.check_at_most(prefix + "_friction_law_sliding", m.probes >= 16 ? m.slide_ratio : NAN, 1.0,
+                      Kind::quantitative,
+                      "F_mu = F_in - x'' from the solver's own velocities (restarts from its "
+                      "states, five-point central differences, h <= " +
+                          fmt(m.h, 3) + ") against mu_k v/|v|: the largest deviation over " +
+                          std::to_string(m.probes) + " probes is " + fmt(m.slide_dev, 3) +
+                          " (angle " + fmt(m.slide_angle_dev, 3) + " rad, ||F_mu| - mu_k| " +
+                          fmt(m.slide_magnitude_dev, 3) +
+                          "); the value is the largest ratio of a probe's deviation to its own "
+                          "error estimate |a(h) - a(2h)| + 6 eps |v|/h (largest estimate " +
+                          fmt(m.difference_error, 3) + ")" + where);
   }
-  res.check_at_most(prefix + "_exact_friction_at_most_mu_s", over, 1e-12 * mu_s, Kind::quantitative,
-                    "max(|F_mu| - mu_s) over all samples");
-  res.check_at_most(prefix + "_exact_friction_mu_k_sliding", slide_dev, 1e-12, Kind::quantitative,
-                    "max ||F_mu| - mu_k| over sliding samples");
-  res.check_at_most(prefix + "_exact_no_stick_beyond_mu_s", stuck_excess, 1e-12 * mu_s,
-                    Kind::quantitative, "max(|F_in| - mu_s) over stuck samples");
+  if (m.stick_intervals > 0) {
+    res.check(prefix + "_at_rest_in_sticks", m.stuck_motion, 0.0, 0.0, Kind::quantitative,
+              "max |q - q_s| + |v| at the recorded states inside the " +
+                  std::to_string(m.stick_intervals) + " stick intervals: exactly 0" + where);
+    const double tol = m.event_force_tolerance;
+    const std::string why = "; tolerance = max|dF/dt| (1e-14 + 4 ulp(t)) of the breakaway root "
+                            "plus 8 eps (|F| + |q|) of round-off = " +
+                            fmt(tol, 3);
+    res.check_at_most(prefix + "_sticks_within_mu_s", m.stuck_excess, tol, Kind::quantitative,
+                      "max over each stick interval (257 points and the ends) of |F(t) - q_s| - "
+                      "mu_s: static friction can hold the mass there" +
+                          why);
+    res.check_at_most(prefix + "_stop_within_mu_s", m.stop_excess, tol, Kind::quantitative,
+                      "max over the stops of |F_in| - mu_s at the start of the stick interval" +
+                          why);
+    if (m.breakaways > 0)
+      res.check_at_most(prefix + "_breakaway_at_mu_s", m.breakaway_dev, tol, Kind::quantitative,
+                        "max over the " + std::to_string(m.breakaways) +
+                            " breakaways of ||F(t_b) - q_s| - mu_s|: the mass leaves rest exactly "
+                            "when the input force reaches the static limit" +
+                            why);
+  }
+  return m;
+}
+
+// The corners of the orbit at its stick points: the angle between the direction of arrival (the
+// velocity of the last recorded state before the stop) and of departure (the first after the
+// breakaway), read at states whose speed is at least `frac` of the recorded peak speed. A smooth
+// closed curve (an ellipse) has no corner: the angle would be 0 (or pi at a reversal). The
+// smallest corner over the stick intervals of the window, folded into [0, pi/2].
+double orbit_corner(const Run& r, double frac) {
+  double v_peak = 0.0;
+  for (const Sample& x : r.sol.samples) v_peak = std::max(v_peak, norm(velocity(x.state)));
+  double corner = INFINITY;
+  for (const StickInterval& k : r.sol.stick_intervals) {
+    // every stick interval with recorded motion on both sides (the last two periods)
+    if (k.begin <= r.sol.t_begin || k.end >= r.sol.t_end) continue;
+    Vec2 arrive{}, leave{};
+    for (const Sample& x : r.sol.samples) {
+      const Vec2 v = velocity(x.state);
+      if (norm(v) < frac * v_peak) continue;
+      if (x.t < k.begin) arrive = v / norm(v);
+      if (x.t > k.end && leave == Vec2{}) leave = v / norm(v);
+    }
+    if (arrive == Vec2{} || leave == Vec2{}) return NAN;
+    const double phi = std::acos(std::clamp(dot(arrive, leave), -1.0, 1.0));
+    corner = std::min(corner, std::min(phi, std::numbers::pi - phi));
+  }
+  return std::isfinite(corner) ? corner : NAN;
 }
 
 json reading_comparison(const SceneRuns& s) {

@@ -2,6 +2,7 @@
 // One scene run with every model the reproductions compare: the exact law, Xia's model at the
 // chosen alpha (per-component weight), its isotropic variant, and Xia's model in the literal
 // reading of the stick resultant; the stop counts in all readings; the standard panel figure.
+#include "motion_law.hpp"
 #include "repro.hpp"
 
 namespace coulomb2d::repro {
@@ -34,6 +35,13 @@ SceneRuns run_all(Results&, const std::string& name, const std::string& file, do
 void scene_panels(Results&, const SceneRuns&, const std::string& stem, const std::string& title,
                   const std::string& caption);
 
+/// The smallest corner of the orbit at its stick points (stick intervals with recorded motion on
+/// both sides): the angle between the direction of arrival (the velocity of the last recorded
+/// state before the stop whose speed is at least `frac` of the recorded peak) and of departure
+/// (the first such state after the breakaway), folded into [0, pi/2]. A smooth closed curve (a
+/// conic) has none. NaN when there is no such stick interval.
+double orbit_corner(const Run&, double frac);
+
 /// What the reading choices change for this scene (orbit, stops, stick fraction, amplitudes).
 json reading_comparison(const SceneRuns&);
 
@@ -41,6 +49,10 @@ json reading_comparison(const SceneRuns&);
 /// for the exact one), and the exact friction law (|F_mu| <= mu_s, = mu_k sliding, no stick
 /// while |F_in| > mu_s). Called by check_runs_finished.
 void check_invariants(Results&, const std::string& prefix, const SceneRuns&);
+/// The exact friction law read from the motion of an exact run (motion_law.hpp), recorded as
+/// checks named <prefix>_friction_law_sliding, _at_rest_in_sticks, _sticks_within_mu_s,
+/// _breakaway_at_mu_s, _stop_within_mu_s.
+MotionLaw check_motion_law(Results&, const std::string& prefix, const Run&);
 /// Standard checks every figure makes on its runs: all runs finished, steady, the invariants.
 void check_runs_finished(Results&, const std::string& prefix, const SceneRuns&);
 
