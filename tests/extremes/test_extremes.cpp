@@ -2,7 +2,9 @@
 // status, never NaN silently, and the physics at the extremes is checked, not just survival.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "coulomb2d/analysis.hpp"
@@ -120,9 +122,43 @@ TEST(Extremes, UndampedResonanceGrowsWithoutBound) {
   EXPECT_LT(an.max_abs_x, 10.0);
 }
 
+namespace {
+// F(t) summed here from the harmonic terms (not the solver's Forcing::value).
+Vec2 forcing_sum(const Scene& s, double t) {
+  Vec2 F;
+  for (const Harmonic& h : s.forcing.x.harmonics()) F.x += h.beta * std::cos(h.Omega * t + h.phi);
+  for (const Harmonic& h : s.forcing.y.harmonics()) F.y += h.beta * std::cos(h.Omega * t + h.phi);
+  return F;
+}
+// The scene restarted at t0 from `x`, for `d`: harmonic phases shifted by Omega t0.
+Scene restart(Scene s, double t0, const State& x, double d) {
+  auto shift = [&](const AxisForcing& a) {
+    std::vector<Harmonic> hs = a.harmonics();
+    for (Harmonic& h : hs) h.phi = std::fmod(h.phi + h.Omega * t0, 2 * pi);
+    return AxisForcing(hs);
+  };
+  s.forcing.x = shift(s.forcing.x);
+  s.forcing.y = shift(s.forcing.y);
+  s.start = x;
+  s.run.duration = d;
+  s.run.period = d;
+  return s;
+}
+} // namespace
+
 TEST(Extremes, StaticTenTimesKineticKeepsTheFrictionLaw) {
-  // mu_s = 10 mu_k: the exact solvers keep |F_mu| <= mu_s always and |F_mu| = mu_k while
-  // sliding (to round-off: 1e-12).
+  // mu_s = 10 mu_k: the exact solvers obey the law, read from the motion they produce (not from
+  // the friction they record): F_mu = F_in - x'' (Eqs. 10-11, 23) has |F_mu| = mu_k along v while
+  // sliding, and a mass at rest has |F_in| = |F(t) - q| <= mu_s.
+  //  - event: x'' by the five-point central difference of the solver's own velocities, from
+  //    restarts at its recorded states (durations h ... 4h, h = 1.5e-3 |v|/mu_k capped at 1e-3:
+  //    truncation ~ mu_k (h mu_k/|v|)^4/30, round-off 6 eps |v|/h); each probe within its own
+  //    error estimate |a(h) - a(2h)| + 6 eps |v|/h (a(2h) from v(c +- 2h), v(c +- 4h): eight
+  //    restarts).
+  //  - moreau: the impulse of each step from the scheme's own relation,
+  //    p = v+ - v - h [F_theta - xi v_theta - q_theta], must be -h mu_k v+/|v+| while sliding and
+  //    within h mu_s at rest, to round-off of (v+ - v)/h: 1e-12.
+  constexpr double eps = std::numeric_limits<double>::epsilon();
   for (const Config& c : all_configs) {
     if (c.model != Model::exact) continue;
     Scene s = rotating(0.5, 0.2, 0.5, 0.4, 0.04, c);
@@ -130,16 +166,70 @@ TEST(Extremes, StaticTenTimesKineticKeepsTheFrictionLaw) {
     s.run.periods = 2;
     const Solution sol = solve(s, {});
     ASSERT_TRUE(sol.ok()) << c.name << ": " << sol.message;
-    int sliding = 0;
-    for (const Sample& x : sol.samples) {
-      const double F = norm(x.friction);
-      ASSERT_LE(F, 0.4 * (1 + 1e-12)) << c.name << " t " << x.t;
-      if (x.mode == Mode::slip && norm(velocity(x.state)) > 0) {
-        ++sliding;
-        ASSERT_NEAR(F, 0.04, 1e-12) << c.name << " t " << x.t;
+    const System& y = s.system;
+    auto F_in = [&](const Scene& sc, double t, const State& x) {
+      const Vec2 F = forcing_sum(sc, t);
+      return Vec2{F.x - y.xi_x * x[ivx] - x[ix], F.y - y.xi_y * x[ivy] - x[iy]};
+    };
+    int sliding = 0, stuck = 0;
+    double v_peak = 0;
+    for (const Sample& x : sol.samples) v_peak = std::max(v_peak, norm(velocity(x.state)));
+    for (std::size_t i = 0; i + 1 < sol.samples.size(); ++i) {
+      const Sample& a = sol.samples[i];
+      const Sample& b = sol.samples[i + 1];
+      // at rest over [a.t, b.t] (a stick interval, not an instant of zero speed): static
+      // friction holds F_in there (for moreau the step's impulse below says it, with the
+      // scheme's F_theta)
+      const bool rest = norm(velocity(a.state)) == 0.0 && norm(velocity(b.state)) == 0.0;
+      if (rest && b.t > a.t) ++stuck;
+      if (rest && b.t > a.t && c.method != Method::moreau) {
+        for (const Sample* x : {&a, &b})
+          ASSERT_LE(norm(forcing_sum(s, x->t) - position(x->state)), 0.4 * (1 + 1e-12))
+              << c.name << " t " << x->t;
       }
+      if (c.method == Method::moreau) {
+        const double h = b.t - a.t, th = s.run.theta;
+        if (!(h > 0)) continue;
+        const Vec2 q = position(a.state), v = velocity(a.state), q1 = position(b.state),
+                   v1 = velocity(b.state);
+        const Vec2 Ft = (1 - th) * forcing_sum(s, a.t) + th * forcing_sum(s, b.t);
+        const Vec2 vt = (1 - th) * v + th * v1, qt = (1 - th) * q + th * q1;
+        const Vec2 p = v1 - v - h * Vec2{Ft.x - y.xi_x * vt.x - qt.x, Ft.y - y.xi_y * vt.y - qt.y};
+        if (norm(v1) > 0.0 && norm(v) > 0.0) {
+          ++sliding;
+          ASSERT_LE(norm(p / h + y.mu_k * (v1 / norm(v1))), 1e-12) << c.name << " t " << b.t;
+        } else {
+          ASSERT_LE(norm(p) / h, 0.4 * (1 + 1e-12)) << c.name << " t " << b.t;
+        }
+        continue;
+      }
+      // event solver: probes at sliding samples (at least 0.1 of the peak speed) whose stencil
+      // [t, t + 8h] meets no event
+      const double speed = norm(velocity(a.state));
+      if (speed < 0.1 * v_peak || b.t == a.t || (i > 0 && sol.samples[i - 1].t == a.t)) continue;
+      const double h = std::min(1e-3, 1.5e-3 * speed / y.mu_k);
+      bool clean = true;
+      State v[9];
+      v[0] = a.state;
+      for (int k = 1; k <= 8 && clean; ++k) {
+        const Solution r = solve(restart(s, a.t, a.state, k * h), {});
+        clean = r.ok() && r.stats.events == 0 && r.samples.back().t == k * h;
+        if (clean) v[k] = r.samples.back().state;
+      }
+      if (!clean) continue;
+      auto d5 = [&](int j, double st, int p1, int m1, int p2, int m2) {
+        return (8 * (v[p1][j] - v[m1][j]) - (v[p2][j] - v[m2][j])) / (12 * st);
+      };
+      const Vec2 a_h{d5(ivx, h, 5, 3, 6, 2), d5(ivy, h, 5, 3, 6, 2)};
+      const Vec2 a_2h{d5(ivx, 2 * h, 6, 2, 8, 0), d5(ivy, 2 * h, 6, 2, 8, 0)};
+      const double est = norm(a_h - a_2h) + 6 * eps * speed / h;
+      const Vec2 vc = velocity(v[4]);
+      const Vec2 Fmu = F_in(restart(s, a.t, a.state, 8 * h), 4 * h, v[4]) - a_h;
+      ++sliding;
+      EXPECT_LE(norm(Fmu - y.mu_k * (vc / norm(vc))), est) << c.name << " t " << a.t;
     }
     EXPECT_GT(sliding, 10) << c.name;
+    EXPECT_GT(stuck, 2) << c.name;
   }
 }
 
