@@ -5,6 +5,7 @@ file(GLOB repro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fig*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/denhartog.cpp ${CMAKE_CURRENT_SOURCE_DIR}/beyond_timeseries.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/map_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/shaw.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/alpha_convergence.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 list(REMOVE_ITEM repro_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
 add_library(coulomb2d_repro STATIC ${repro_sources})
@@ -22,8 +23,8 @@ if(NOT COULOMB2D_BUILD_REPRODUCTIONS)
 endif()
 find_program(GNUPLOT_EXECUTABLE gnuplot REQUIRED)
 
-set(repro_figures fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries map_denhartog
-    map_elliptic shaw)
+set(repro_figures fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries alpha_convergence
+    map_denhartog map_elliptic shaw)
 foreach(fig IN LISTS repro_figures)
   add_executable(${fig} ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
   target_link_libraries(${fig} PRIVATE coulomb2d_repro coulomb2d_warnings)
@@ -34,11 +35,12 @@ foreach(fig IN LISTS repro_figures)
   add_test(NAME reproduction_${fig}
            COMMAND ${fig} --out ${CMAKE_BINARY_DIR}/reproductions/${fig})
   set_tests_properties(reproduction_${fig} PROPERTIES LABELS "reproduction" TIMEOUT 120)
-  if(NOT fig STREQUAL "fig3" AND NOT fig STREQUAL "beyond_timeseries")
-    # The full convergence study (alpha up to 1e7, finer dt and rtol): minutes, not seconds.
+  if(NOT fig STREQUAL "fig3")
+    # The full convergence study (alpha up to 1e7, finer dt and rtol): minutes, not seconds;
+    # it prints its progress (case i of n, elapsed, remaining).
     add_test(NAME reproduction_${fig}_full
              COMMAND ${fig} --full --out ${CMAKE_BINARY_DIR}/reproductions/${fig}-full)
     set_tests_properties(reproduction_${fig}_full PROPERTIES LABELS "slow;full-study"
-                         TIMEOUT 1800)
+                         TIMEOUT 3600)
   endif()
 endforeach()

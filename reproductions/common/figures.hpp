@@ -14,16 +14,17 @@ int reproduce_fig6(const ReproOptions&);
 int reproduce_fig7(const ReproOptions&);
 int reproduce_fig8(const ReproOptions&);
 int reproduce_denhartog(const ReproOptions&);
-int reproduce_beyond_timeseries(const ReproOptions&); ///< issue 9: not a figure of the paper
-int reproduce_map_denhartog(const ReproOptions&);     ///< issue 16: Den Hartog's regime map
-int reproduce_map_elliptic(const ReproOptions&);      ///< issue 16: elliptic forcing map
-int reproduce_shaw(const ReproOptions&); ///< issue 15: Shaw's two-stop orbits, not in the paper
+int reproduce_beyond_timeseries(const ReproOptions&); ///< not a figure of the paper
+int reproduce_alpha_convergence(const ReproOptions&); ///< not a figure: Xia against alpha
+int reproduce_map_denhartog(const ReproOptions&);     ///< Den Hartog's regime map
+int reproduce_map_elliptic(const ReproOptions&);      ///< elliptic forcing map
+int reproduce_shaw(const ReproOptions&); ///< Shaw's two-stop orbits, not in the paper
 
 using FigureEntry = int (*)(const ReproOptions&);
-/// The entry point of a figure by name ("fig3" ... "fig8", "denhartog", "beyond_timeseries");
-/// nullptr when unknown.
+/// The entry point of a figure by name ("fig3" ... "fig8", "denhartog", "beyond_timeseries",
+/// "alpha_convergence", "map_denhartog", "map_elliptic", "shaw"); nullptr when unknown.
 FigureEntry find_figure(std::string_view name);
-/// "fig3 | fig4 | ... | denhartog"
+/// "fig3 | fig4 | ... | shaw"
 const char* figure_names();
 
 /// The command line of a figure executable: [--out DIR] [--full] [--scenes DIR]. Default out:

@@ -1,0 +1,330 @@
+// Does Xia's regularised model converge to the exact Coulomb law as alpha grows, and how fast?
+// (Not a figure of the paper: the paper's Fig. 3 implies that the regularised friction curve
+// approaches the set-valued law; this asks whether the motion does.)
+//
+// Scenes in three classes, by the exact motion's steady orbit: no stops; stops with mu_s = mu_k;
+// stops with mu_s > mu_k. The paper's scenes (Fig. 5 left; Figs. 6, 7 left; Fig. 8) and random
+// scenes drawn with a fixed seed (xi_x != xi_y, unequal frequencies on a 0.1 grid, a random
+// phase), accepted into a class by their exact orbit. For each scene, both weightings (per
+// velocity component, Eqs. 25-26, and isotropic, sech(alpha |v|)) at each alpha give an
+// integrator-converged answer (alpha_points.hpp: the integrator tolerance refined, dopri5 and
+// rosenbrock4 cross-checked, until the answer stops changing; an unconverged point is reported
+// and left out). The model's error is max(|max|x| - exact|, |max|y| - exact|) against the exact
+// event solver's steady orbit (rtol 1e-12). Per scene: the fitted rate err ~ alpha^p over the
+// converged points from alpha 1e2 on, with its standard error, and the ratio of the error at the
+// largest converged alpha to the error at alpha 1e3 (a model converging at any rate alpha^-0.3
+// or faster loses at least half of it over three decades).
+//
+// Default (label reproduction): one random scene per class and Fig. 8, alpha 1e2, 3e2, 1e3.
+// --full (label slow): the paper's scenes and three random scenes per class, alpha 1e1 ... 1e7.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "alpha_points.hpp"
+#include "figures.hpp"
+#include "scene_runs.hpp"
+
+namespace coulomb2d::repro {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// A small deterministic generator (splitmix64), so the scenes do not depend on the standard
+// library's distributions.
+struct Rng {
+  std::uint64_t s;
+  double uniform(double a, double b) {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return a + (b - a) * static_cast<double>(z >> 11) * 0x1.0p-53;
+  }
+};
+
+enum class Class { no_stops, stops_equal, stops_static_above };
+const char* class_name(Class c) {
+  switch (c) {
+  case Class::no_stops:
+    return "no stops";
+  case Class::stops_equal:
+    return "stops, mu_s = mu_k";
+  case Class::stops_static_above:
+    return "stops, mu_s > mu_k";
+  }
+  return "?";
+}
+const char* class_key(Class c) {
+  switch (c) {
+  case Class::no_stops:
+    return "no_stops";
+  case Class::stops_equal:
+    return "stops_equal";
+  case Class::stops_static_above:
+    return "stops_static_above";
+  }
+  return "?";
+}
+
+struct Case {
+  std::string name;
+  Class cls;
+  Scene scene;
+  Run exact;
+};
+
+// Periods for the transient exp(-xi_min t / 2) to fall below 1e-10: t > 46 / xi_min.
+double transient_periods(const Scene& s) {
+  const double T = statistics_period(s).value_or(2 * pi);
+  return std::max(3.0, std::ceil(46.0 / (std::min(s.system.xi_x, s.system.xi_y) * T)) + 1.0);
+}
+
+Scene random_scene(Rng& g, Class cls) {
+  Scene s;
+  s.system.xi_x = g.uniform(0.4, 1.2);
+  s.system.xi_y = g.uniform(0.4, 1.2);
+  const double grid[] = {0.2, 0.3, 0.4, 0.5, 0.6};
+  const double Ox = grid[static_cast<int>(g.uniform(0, 5)) % 5];
+  const double Oy = grid[static_cast<int>(g.uniform(0, 5)) % 5];
+  if (cls == Class::no_stops) { // strong forcing, weak friction
+    s.system.mu_k = g.uniform(0.05, 0.15);
+    s.forcing.x = AxisForcing::harmonic(g.uniform(0.6, 1.0), Ox, 0.0);
+    s.forcing.y = AxisForcing::harmonic(g.uniform(0.6, 1.0), Oy, g.uniform(0, 2 * pi));
+  } else {
+    s.system.mu_k = g.uniform(0.15, 0.4);
+    s.forcing.x = AxisForcing::harmonic(g.uniform(0.3, 0.9), Ox, 0.0);
+    s.forcing.y = AxisForcing::harmonic(g.uniform(0.3, 0.9), Oy, g.uniform(0, 2 * pi));
+  }
+  s.system.mu_s =
+      cls == Class::stops_static_above ? s.system.mu_k * g.uniform(1.15, 1.5) : s.system.mu_k;
+  s.run.model = Model::exact;
+  s.run.periods = transient_periods(s);
+  return s;
+}
+
+// The first scenes of the seeded sequence whose exact steady orbit falls into the class.
+std::vector<Case> random_cases(Class cls, int n, std::uint64_t seed) {
+  std::vector<Case> out;
+  Rng g{seed};
+  for (int tries = 0; tries < 400 && static_cast<int>(out.size()) < n; ++tries) {
+    Scene s = random_scene(g, cls);
+    s.title = std::string("random_") + class_key(cls) + "_" + std::to_string(out.size() + 1);
+    const Run e = run(s.title, s);
+    if (!e.sol.ok() || !e.an.steady) continue;
+    const bool stops = e.an.stops_per_period > 0;
+    if ((cls == Class::no_stops) == stops) continue;
+    if (stops && e.an.stick_fraction < 0.02) continue; // a stop must be more than a touch
+    out.push_back({s.title, cls, s, e});
+  }
+  return out;
+}
+
+Case paper_case(const ReproOptions& o, const std::string& file, Class cls) {
+  Scene s = with_model(load_scene(o, file), Model::exact);
+  const std::string name = "paper_" + file.substr(0, file.find('.'));
+  s.title = name;
+  s.run.periods = transient_periods(s); // the steady orbit, not the figure's long run
+  return {name, cls, s, run(name, s)};
+}
+
+json scene_json(const Case& c) {
+  const auto& fx = c.scene.forcing.x.harmonics().at(0);
+  const auto& fy = c.scene.forcing.y.harmonics().at(0);
+  return {{"name", c.name},
+          {"class", class_name(c.cls)},
+          {"xi_x", c.scene.system.xi_x},
+          {"xi_y", c.scene.system.xi_y},
+          {"mu_s", c.scene.system.mu_s},
+          {"mu_k", c.scene.system.mu_k},
+          {"beta_x", fx.beta},
+          {"Omega_x", fx.Omega},
+          {"phi_x", fx.phi},
+          {"beta_y", fy.beta},
+          {"Omega_y", fy.Omega},
+          {"phi_y", fy.phi},
+          {"periods", c.scene.run.periods},
+          {"exact_max_abs_x", c.exact.an.max_abs_x},
+          {"exact_max_abs_y", c.exact.an.max_abs_y},
+          {"exact_stops_per_period", c.exact.an.stops_per_period},
+          {"exact_stick_fraction", c.exact.an.stick_fraction}};
+}
+
+struct Series1 {
+  std::vector<double> alpha, err;
+};
+
+} // namespace
+
+int reproduce_alpha_convergence(const ReproOptions& options) {
+  Results res(
+      "alpha_convergence", "Xia's model against the exact law as alpha grows, per scene class",
+      "(Not a figure of the paper.) Section 4.1: the hyperbolic-secant weight is 'introduced to "
+      "deal with the transition of the friction force from the static to the kinetic state'; "
+      "Fig. 3 shows the friction curve approaching the set-valued law as alpha grows.",
+      "Whether the motion of Xia's regularised model approaches the exact motion as alpha "
+      "grows, how fast, and where it does not, per scene class (no stops; stops with mu_s = "
+      "mu_k; stops with mu_s > mu_k), for the per-component weight of Eqs. (25)-(26) and the "
+      "isotropic weight sech(alpha |v|). Only integrator-converged answers count.",
+      options);
+  const bool full = options.full;
+  const std::vector<double> alphas =
+      full ? std::vector<double>{10, 1e2, 3e2, 1e3, 1e4, 1e5, 1e6, 1e7}
+           : std::vector<double>{1e2, 3e2, 1e3};
+  res.assumption("error", "max(|max|x| - exact|, |max|y| - exact|) of the steady orbit",
+                 "The steady amplitudes are what a user reads off a run; the exact reference is "
+                 "the event solver at rtol 1e-12 (its error is far below the models').",
+                 "Stick fractions and stop counts are recorded beside it.");
+  res.assumption("random scenes",
+                 "seed 20260301 (no stops), 20260302 (mu_s = mu_k), 20260303 (mu_s > mu_k)",
+                 "xi_x, xi_y in [0.4, 1.2] drawn separately; Omega_x, Omega_y in {0.2, ..., 0.6}; "
+                 "beta in [0.3, 0.9] ([0.6, 1] without stops); mu_k in [0.15, 0.4] ([0.05, 0.15] "
+                 "without stops); mu_s = mu_k or mu_k x [1.15, 1.5]; phi_y in [0, 2 pi).",
+                 "A scene joins a class by its exact steady orbit (stops per period > 0 with a "
+                 "stick fraction of at least 0.02, or none).");
+  res.assumption("alphas", alphas, "Decades (and half decades) from the smooth to the sharp law.",
+                 full ? "The full study." : "The default run stops at 1e3; --full goes to 1e7.");
+
+  // ---- the scenes
+  std::vector<Case> cases;
+  const int n_random = full ? 3 : 1;
+  for (auto [cls, seed] : {std::pair{Class::no_stops, 20260301ull},
+                           {Class::stops_equal, 20260302ull},
+                           {Class::stops_static_above, 20260303ull}})
+    for (Case& c : random_cases(cls, n_random, seed)) cases.push_back(std::move(c));
+  if (full) {
+    cases.push_back(paper_case(options, "fig5_left.toml", Class::no_stops));
+    cases.push_back(paper_case(options, "fig6.toml", Class::stops_equal));
+    cases.push_back(paper_case(options, "fig7_left.toml", Class::stops_equal));
+  }
+  cases.push_back(paper_case(options, "fig8.toml", Class::stops_static_above));
+  json scenes = json::array();
+  for (const Case& c : cases) {
+    res.check_true("alpha_convergence_" + c.name + "_exact_steady",
+                   c.exact.sol.ok() && c.exact.an.steady, Kind::quantitative,
+                   "the exact reference (" + c.exact.sol.solver + ") finished steady: residual " +
+                       fmt(c.exact.an.steady_residual, 2));
+    scenes.push_back(scene_json(c));
+  }
+  res.extra()["scenes"] = scenes;
+
+  // ---- the sweeps
+  json rows = json::array();
+  Progress progress("alpha points", static_cast<int>(cases.size() * 2 * alphas.size()));
+  std::map<std::string, Series1> series; // "<case>|<model>" -> converged points
+  for (const Case& c : cases)
+    for (Model m : {Model::xia, Model::xia_isotropic}) {
+      for (double a : alphas) {
+        const AlphaPoint p =
+            converged_point(c.scene, c.exact, m, a, default_ladder(a, full), c.scene.run.periods);
+        json r = p.to_json();
+        r["scene"] = c.name;
+        r["class"] = class_name(c.cls);
+        rows.push_back(r);
+        if (p.converged) {
+          series[c.name + "|" + std::string(to_string(m))].alpha.push_back(a);
+          series[c.name + "|" + std::string(to_string(m))].err.push_back(p.err);
+        }
+        const std::string what = c.name + " " + std::string(to_string(m)) + " alpha " + fmt(a) +
+                                 ": error " + fmt(p.err, 3) + " (" + p.verdict + ")";
+        if (full)
+          progress.step(what);
+        else
+          res.note(what);
+      }
+    }
+  res.convergence()["points"] = rows;
+
+  // ---- per scene and model: the rate and the end-to-end ratio
+  json fits = json::array();
+  for (const Case& c : cases)
+    for (Model m : {Model::xia, Model::xia_isotropic}) {
+      const std::string key = c.name + "|" + std::string(to_string(m));
+      const Series1& s = series[key];
+      std::vector<double> a, e;
+      for (std::size_t i = 0; i < s.alpha.size(); ++i)
+        if (s.alpha[i] >= 1e2) a.push_back(s.alpha[i]), e.push_back(s.err[i]);
+      const RateFit f = fit_rate(a, e);
+      double e3 = NAN, e_top = NAN, a_top = NAN;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        if (a[i] == 1e3) e3 = e[i];
+        e_top = e[i];
+        a_top = a[i];
+      }
+      int converged = 0, total = 0;
+      for (const auto& r : rows)
+        if (r["scene"] == c.name && r["model"] == std::string(to_string(m))) {
+          ++total;
+          converged += r["integrator_converged"].get<bool>() ? 1 : 0;
+        }
+      fits.push_back(
+          {{"scene", c.name},
+           {"class", class_name(c.cls)},
+           {"model", std::string(to_string(m))},
+           {"slope", std::isfinite(f.slope) ? json(f.slope) : json()},
+           {"slope_stderr", std::isfinite(f.stderr_slope) ? json(f.stderr_slope) : json()},
+           {"fit_points", f.points},
+           {"largest_converged_alpha", std::isfinite(a_top) ? json(a_top) : json()},
+           {"err_at_1e3", std::isfinite(e3) ? json(e3) : json()},
+           {"err_at_largest", std::isfinite(e_top) ? json(e_top) : json()},
+           {"ratio_largest_to_1e3",
+            std::isfinite(e3) && std::isfinite(e_top) ? json(e_top / e3) : json()},
+           {"converged_points", converged},
+           {"points", total}});
+      res.note(c.name + " " + std::string(to_string(m)) + ": slope " + fmt(f.slope, 3) + " +- " +
+               fmt(f.stderr_slope, 2) + " over " + std::to_string(f.points) +
+               " points; error at 1e3 " + fmt(e3, 3) + ", at " + fmt(a_top) + " " + fmt(e_top, 3) +
+               " (" + std::to_string(converged) + "/" + std::to_string(total) + " converged)");
+    }
+  res.convergence()["fits"] = fits;
+
+  // ---- figure: error against alpha, one panel per class
+  DataFile d(res.out() / "alpha_convergence.dat");
+  std::vector<std::tuple<int, Class, std::string, Model>> blocks;
+  for (const Case& c : cases)
+    for (Model m : {Model::xia, Model::xia_isotropic}) {
+      const int i = d.block(c.name + " " + std::string(to_string(m)),
+                            "alpha err_converged err_not_converged");
+      for (const auto& r : rows) {
+        if (r["scene"] != c.name || r["model"] != std::string(to_string(m))) continue;
+        const double e = r["err_amplitude"].is_number() ? r["err_amplitude"].get<double>() : NAN;
+        const bool ok = r["integrator_converged"].get<bool>();
+        d.row({r["alpha"].get<double>(), ok && e > 0 ? e : NAN, !ok && e > 0 ? e : NAN});
+      }
+      blocks.emplace_back(i, c.cls, c.name, m);
+    }
+  d.write();
+  std::ostringstream gp;
+  gp << "set multiplot layout 1,3 title \"Xia's model against the exact law: "
+        "max(|{/Symbol D}max|x||, |{/Symbol D}max|y||) of the steady orbit, integrator-converged "
+        "points (open: not converged)\"\n"
+     << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\n"
+     << "set key outside bottom center horizontal font ',7'\nset xlabel '{/Symbol a}'\n"
+     << "set ylabel 'amplitude error'\n";
+  for (Class cls : {Class::no_stops, Class::stops_equal, Class::stops_static_above}) {
+    gp << "set title '" << class_name(cls) << "' noenhanced\nplot ";
+    bool first = true;
+    int color = 0;
+    for (const auto& [i, k, name, m] : blocks) {
+      if (k != cls) continue;
+      const bool iso = m == Model::xia_isotropic;
+      gp << (first ? "" : ", ") << "'" << d.name() << "' index " << i << " u 1:2 w lp lc " << color
+         << (iso ? " dt 2 pt 5" : " pt 7") << " t '" << name << (iso ? " isotropic" : " per-comp.")
+         << "' noenhanced, '' index " << i << " u 1:3 w p lc " << color << (iso ? " pt 4" : " pt 6")
+         << " ps 1.5 notitle";
+      first = false;
+      if (iso) ++color;
+    }
+    gp << "\n";
+  }
+  render(res, "alpha_convergence", gp.str(), 1800, 620,
+         "The amplitude error of Xia's model (per-component weight: solid; isotropic: dashed) "
+         "against alpha, per scene class; open markers: the integrator did not converge.");
+  return res.finish();
+}
+
+} // namespace coulomb2d::repro
