@@ -1,6 +1,7 @@
-# The generated figure report (issue 7): tests of report/make_report.py.
+# The generated figure report: tests of report/make_report.py and report/readme_numbers.py.
 #   report_check   (label report):  the fixture build folder, plus negative cases the checker must catch
 #   report_real    (label report):  this build's reproductions; skipped (77) until a results.json exists
+#   report_readme_numbers (report): README.md's generated blocks against this build's results
 #   report_browser (label browser): headless Chromium screenshots; skipped (77) without /usr/bin/chromium
 set(_report_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 
@@ -12,6 +13,17 @@ add_test(NAME report_real
          COMMAND ${Python3_EXECUTABLE} ${_report_tests}/report_real.py --build ${CMAKE_BINARY_DIR}
                  --out ${CMAKE_CURRENT_BINARY_DIR}/real)
 set_tests_properties(report_real PROPERTIES LABELS report TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# The README's generated blocks (report/readme_numbers.py) against this build's results: fails
+# when a number in README.md is not what the reproductions measured; skipped (77) until a
+# results.json exists. Its negative cases run on their own fixture.
+add_test(NAME report_readme_numbers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/readme_numbers.py
+                 --build ${CMAKE_BINARY_DIR} --readme ${PROJECT_SOURCE_DIR}/README.md --check)
+set_tests_properties(report_readme_numbers PROPERTIES LABELS report TIMEOUT 60 SKIP_RETURN_CODE 77)
+add_test(NAME report_readme_numbers_cases
+         COMMAND ${Python3_EXECUTABLE} ${_report_tests}/readme_numbers_check.py)
+set_tests_properties(report_readme_numbers_cases PROPERTIES LABELS report TIMEOUT 60)
 
 add_test(NAME report_browser
          COMMAND ${Python3_EXECUTABLE} ${_report_tests}/report_browser.py --workdir ${CMAKE_CURRENT_BINARY_DIR}/browser
@@ -45,5 +57,6 @@ foreach(dir bench tests/stress)
   endif()
 endforeach()
 if(_report_inputs)
-  set_tests_properties(report_real report_browser PROPERTIES DEPENDS "${_report_inputs}")
+  set_tests_properties(report_real report_browser report_readme_numbers PROPERTIES DEPENDS
+                       "${_report_inputs}")
 endif()

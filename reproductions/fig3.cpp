@@ -134,6 +134,9 @@ int reproduce_fig3(const ReproOptions& options) {
       row.push_back(meas);
       row.push_back(pred);
       jr[k.name] = {{"measured", meas}, {"predicted", pred}};
+      // The maximum is sampled on a log grid of ratio (2e9)^(1/40000) = 1 + 5.4e-4 per point:
+      // the nearest point misses the true maximiser by up to 2.7e-4 relative in v, and the
+      // distance min(v, m w) there is off by about as much (measured up to 4.5e-4): 2e-3.
       res.check("fig3_distance_" + k.name + "_alpha_" + fmt(a), rel_err(meas, pred), 0.0, 2e-3,
                 Kind::quantitative,
                 "relative difference of the measured largest distance from the set-valued law "
@@ -165,6 +168,23 @@ int reproduce_fig3(const ReproOptions& options) {
                    "the slope " + fmt(p, 4) + " lies in (-1, 0): slower than 1/alpha by the log");
   }
   res.convergence()["distance_vs_alpha"] = table;
+  std::vector<std::string> evidence;
+  for (const auto& k : curves) {
+    evidence.push_back("fig3_distance_decreases_" + k.name);
+    evidence.push_back("fig3_distance_rate_" + k.name);
+    for (double a : dalphas) evidence.push_back("fig3_distance_" + k.name + "_alpha_" + fmt(a));
+  }
+  res.claim({"The friction curve approaches the Coulomb law as alpha grows",
+             "Fig. 3: curves for several alpha tending to the set-valued law",
+             "the largest distance of the curve from the set-valued graph falls strictly from "
+             "alpha 1 to 1e6 in both readings, matches its closed form (the root of v = m "
+             "sech(alpha v)) at every alpha, and falls like ln(alpha)/alpha (fitted slopes " +
+                 fmt(orders["literal"]["measured"].get<double>(), 3) + ", " +
+                 fmt(orders["consistent_Fin_0"]["measured"].get<double>(), 3) + ", " +
+                 fmt(orders["consistent_Fin_0.2"]["measured"].get<double>(), 3) + ")",
+             "A statement about the friction law of one velocity component; whether the motion "
+             "converges is another question (alpha_convergence).",
+             evidence});
   res.convergence()["orders"] = orders;
 
   std::ostringstream gp;
