@@ -218,19 +218,40 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
   std::map<std::string, Series1> series; // "<case>|<model>" -> converged points
   for (const Case& c : cases)
     for (Model m : {Model::xia, Model::xia_isotropic}) {
+      // Larger alpha is harder for the integrator: once a point has not converged (its error
+      // is below what the ladder resolves, or the runs are not steady), the larger alphas of
+      // that scene and weight are not run, and are recorded as skipped.
+      std::string stopped;
       for (double a : alphas) {
-        const AlphaPoint p =
-            converged_point(c.scene, c.exact, m, a, default_ladder(a, full), c.scene.run.periods);
-        json r = p.to_json();
+        json r;
+        if (!stopped.empty()) {
+          r = {{"alpha", a},
+               {"model", std::string(to_string(m))},
+               {"integrator_converged", false},
+               {"finished", false},
+               {"verdict", "skipped: " + stopped},
+               {"err_amplitude", nullptr},
+               {"runs", json::array()}};
+        } else {
+          const AlphaPoint p =
+              converged_point(c.scene, c.exact, m, a, default_ladder(a, full), c.scene.run.periods);
+          r = p.to_json();
+          if (p.converged) {
+            series[c.name + "|" + std::string(to_string(m))].alpha.push_back(a);
+            series[c.name + "|" + std::string(to_string(m))].err.push_back(p.err);
+          } else {
+            stopped = "alpha " + fmt(a) + " was not integrator-converged";
+          }
+        }
         r["scene"] = c.name;
         r["class"] = class_name(c.cls);
-        rows.push_back(r);
-        if (p.converged) {
-          series[c.name + "|" + std::string(to_string(m))].alpha.push_back(a);
-          series[c.name + "|" + std::string(to_string(m))].err.push_back(p.err);
-        }
         const std::string what = c.name + " " + std::string(to_string(m)) + " alpha " + fmt(a) +
-                                 ": error " + fmt(p.err, 3) + " (" + p.verdict + ")";
+                                 ": " +
+                                 (r["err_amplitude"].is_number()
+                                      ? "error " + fmt(r["err_amplitude"].get<double>(), 3) + " "
+                                      : std::string()) +
+                                 "(" + r["verdict"].get<std::string>() + ")";
+        rows.push_back(std::move(r));
         if (full)
           progress.step(what);
         else

@@ -104,12 +104,12 @@ int reproduce_denhartog(const ReproOptions& options) {
     d.row({r["Omega"].get<double>(), r["mu_over_beta"].get<double>(),
            r["exists"].get<bool>() ? 1.0 : 0.0});
   d.write();
-  // The boundary values are published to four digits (docs/physics.md, Den Hartog): the
+  // The boundary values are published to four digits (docs/physics.md §Den Hartog): the
   // tolerance is half a unit of the last digit.
   res.check("denhartog_boundary_Omega_0.7", reference::den_hartog_boundary(0.7, 0.5), 0.4142, 5e-5,
-            Kind::quantitative, "docs/physics.md (Den Hartog): 0.4142 at (Omega 0.7, xi 0.5)");
+            Kind::quantitative, "docs/physics.md §Den Hartog: 0.4142 at (Omega 0.7, xi 0.5)");
   res.check("denhartog_boundary_Omega_1", reference::den_hartog_boundary(1.0, 0.5), 0.5367, 5e-5,
-            Kind::quantitative, "docs/physics.md (Den Hartog): 0.5367 at (Omega 1, xi 0.5)");
+            Kind::quantitative, "docs/physics.md §Den Hartog: 0.5367 at (Omega 1, xi 0.5)");
   table_checks.push_back("denhartog_boundary_Omega_0.7");
   table_checks.push_back("denhartog_boundary_Omega_1");
 

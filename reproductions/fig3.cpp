@@ -3,7 +3,8 @@
 //
 // On one axis (v = (v, 0), F_in = (c, 0)) Xia's acting friction F_mu = F_in - F_r is
 //   literal reading (Eqs. 21-22 with 17):  F_mu = sgn(v) [mu_s w + mu_k (1 - w)],   w = sech(alpha
-//   v) consistent reading (PHYSICS item 5):   F_mu = clamp(c, mu_s) w + mu_k sgn(v) (1 - w).
+//   v) consistent reading (docs/physics.md §errata 5):   F_mu = clamp(c, mu_s) w + mu_k sgn(v) (1 -
+//   w).
 // The set-valued law is the graph G = {(0, f): |f| <= mu_s} u {(v, mu_k sgn v): v != 0}. A curve
 // point (v, F) with v > 0 lies at the distance min(v, |F - mu_k|) = min(v, m w) from G, with
 // m = mu_s - mu_k (literal) or |c - mu_k| (consistent), and m = |c + mu_k| for v < 0. Since v

@@ -1,9 +1,9 @@
 // Fig. 4: equal frequencies and phases, beta 0.4 / 0.2 -- a straight-line orbit of slope
 // beta_y/beta_x. Collinear forcing from rest keeps the exact motion on the line along (0.4, 0.2),
-// so it is the 1-D oscillator of Eq. (32) with beta_z = sqrt(0.4^2 + 0.2^2) (docs/physics.md,
-// Conventions): the exact solver reduces it to the 1-D analytic solver. Here mu/beta_z = 0.894 lies
-// far above Den Hartog's boundary (0.414 at Omega 0.7, xi 0.5): no non-stop motion, the mass sticks
-// twice per cycle -- checked against the two-stop shooting solution (reference::two_stop).
+// so it is the 1-D oscillator of Eq. (32) with beta_z = sqrt(0.4^2 + 0.2^2) (docs/physics.md
+// §Conventions): the exact solver reduces it to the 1-D analytic solver. Here mu/beta_z = 0.894
+// lies far above Den Hartog's boundary (0.414 at Omega 0.7, xi 0.5): no non-stop motion, the mass
+// sticks twice per cycle -- checked against the two-stop shooting solution (reference::two_stop).
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -223,8 +223,8 @@ int reproduce_fig4(const ReproOptions& options) {
              "Fig. 4 is drawn with the paper's own model",
              "per-component weight: line residual " + fmt(S.xia.an.shape.line_residual, 2) +
                  " (visually a line); isotropic variant " + fmt(S.iso.an.shape.line_residual, 2),
-             "Eqs. (25)-(26) weight each velocity component separately (docs/physics.md, "
-             "errata 6): the printed model is not rotation invariant and drifts off the line by "
+             "Eqs. (25)-(26) weight each velocity component separately (docs/physics.md "
+             "§errata 6): the printed model is not rotation invariant and drifts off the line by "
              "~5e-4 of the extent; the isotropic weight keeps it.",
              {"fig4_xia_leaves_line", "fig4_xia_isotropic_on_line"},
              false});

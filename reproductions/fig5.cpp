@@ -56,8 +56,8 @@ int reproduce_fig5(const ReproOptions& options) {
   res.assumption(
       "Omega", 0.2,
       "Not in the caption. Fig. 6 repeats every value of Fig. 5 (mu, beta, k, xi, "
-      "phi_x) and states Omega = 0.2, so Fig. 5 most likely used it too (docs/physics.md, "
-      "errata 10).",
+      "phi_x) and states Omega = 0.2, so Fig. 5 most likely used it too (docs/physics.md "
+      "§errata 10).",
       "Run again at Omega = 0.1, 0.5 and 0.7 (below): the radius follows the closed "
       "form at every Omega; the claims (circle, friction on the limit; no motion at "
       "beta = 0.3) do not depend on Omega.");
@@ -181,7 +181,7 @@ int reproduce_fig5(const ReproOptions& options) {
                  fmt(100 * rel_err(L.xia.an.max_abs_x, circle.radius), 2) +
                  " % off), (max|q| - min|q|)/A = " + fmt((xhi - xlo) / circle.radius, 2) +
                  "; isotropic variant " + fmt((ihi - ilo) / circle.radius, 2),
-             "A visual circle, but not one: the per-component weight (docs/physics.md, errata 6) "
+             "A visual circle, but not one: the per-component weight (docs/physics.md §errata 6) "
              "lets |F_mu| dip where a velocity component passes zero; the isotropic weight keeps "
              "the circle.",
              {"fig5_left_xia_not_circle", "fig5_left_xia_isotropic_circle"},
@@ -242,7 +242,7 @@ int reproduce_fig5(const ReproOptions& options) {
       fmt(lit_move, 3) + " instead of 0).";
   res.check_at_least(
       "fig5_right_literal_reading_moves", lit_move, 1e-5, Kind::quantitative,
-      "docs/physics.md, errata 5: the literal stick resultant pushes a stuck mass by "
+      "docs/physics.md §errata 5: the literal stick resultant pushes a stuck mass by "
       "mu_s - |F_in| = 0.1 until its weight sech(alpha |v|) lets go; it must move "
       "by far more than round-off (1e-5, 80x below the measured 8.2e-4)");
   res.claim({"(finding) Eqs. (21)-(22) read literally keep the mass at rest (Fig. 5 right)",
@@ -250,7 +250,7 @@ int reproduce_fig5(const ReproOptions& options) {
              "the literal reading moves the mass by " + fmt(lit_move, 3) +
                  "; the consistent reading keeps it exactly at rest",
              "With the static friction of Eq. (17) at its limit mu_s in the stick resultant, a "
-             "stuck mass is pushed by mu_s - |F_in| (docs/physics.md, errata 5).",
+             "stuck mass is pushed by mu_s - |F_in| (docs/physics.md §errata 5).",
              {"fig5_right_literal_reading_moves", "fig5_right_xia_at_rest"},
              false});
 

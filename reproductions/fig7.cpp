@@ -4,7 +4,7 @@
 // of each velocity component alone) in the common period T and test four readings side by side:
 //   A  whole-mass stops per period;
 //   B  component stops per period (x' alone, y' alone);
-//   C  whole-mass stops per forcing cycle of each axis (docs/physics.md, errata 11);
+//   C  whole-mass stops per forcing cycle of each axis (docs/physics.md §errata 11);
 //   D  component stops per forcing cycle of its own axis.
 #include <cmath>
 #include <numbers>
@@ -53,13 +53,16 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
            pair(x.Bx, x.By) + ", C " + pair(x.Cx, x.Cy) + ", D " + pair(x.Dx, x.Dy));
   // The paper's count in reading C (the one that reproduces it), for the exact model and Xia's.
   res.check(p + "_exact_stops_per_x_cycle_C", e.Cx, px, 1e-12, Kind::claim,
-            "reading C: whole-mass stops per period (" + fmt(e.A) + ") / x-cycles in it");
+            "reading C (whole-mass stops per forcing cycle of the axis): stops per period (" +
+                fmt(e.A) + ") / x-cycles in it");
   res.check(p + "_exact_stops_per_y_cycle_C", e.Cy, py, 1e-12, Kind::claim,
-            "reading C: whole-mass stops per period / y-cycles in it");
+            "reading C (whole-mass stops per forcing cycle of the axis): stops per period / "
+            "y-cycles in it");
   res.check(p + "_xia_stops_per_x_cycle_C", x.Cx, px, 1e-12, Kind::claim,
-            "reading C for Xia's model (alpha " + fmt(alpha) + ")");
+            "reading C (whole-mass stops per forcing cycle of the axis) for Xia's model (alpha " +
+                fmt(alpha) + ")");
   res.check(p + "_xia_stops_per_y_cycle_C", x.Cy, py, 1e-12, Kind::claim,
-            "reading C for Xia's model");
+            "reading C (whole-mass stops per forcing cycle of the axis) for Xia's model");
   res.check(p + "_exact_stop_count_two_ways", e.A, S.exact.an.stops_per_period, 0.0,
             Kind::quantitative,
             "the reproduction's count of the stick intervals beginning in the common period "
@@ -69,9 +72,11 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
           "reading A (whole-mass stops per period) gives one number, not the paper's pair " +
               pair(px, py));
   res.pin(p + "_exact_reading_B_x_component_per_period", e.Bx, pinned_A, 0.0,
-          "reading B: x' alone vanishes " + fmt(e.Bx) + " times per period, not " + fmt(px));
+          "reading B (one velocity component's stops per period): x' alone vanishes " + fmt(e.Bx) +
+              " times per period, not " + fmt(px));
   res.pin(p + "_exact_reading_B_y_component_per_period", e.By, pinned_A, 0.0,
-          "reading B: y' alone vanishes " + fmt(e.By) + " times per period, not " + fmt(py));
+          "reading B (one velocity component's stops per period): y' alone vanishes " + fmt(e.By) +
+              " times per period, not " + fmt(py));
   res.check_true(p + "_exact_reading_D_matches_C",
                  std::abs(e.Dx - e.Cx) <= 1e-9 && std::abs(e.Dy - e.Cy) <= 1e-9, Kind::claim,
                  "reading D (component stops per own cycle) = " + pair(e.Dx, e.Dy) +
@@ -80,12 +85,14 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
   res.claim({side == "left" ? "Two and three stops per cycle (Fig. 7 left)"
                             : "Two and four stops per cycle along x and y (Fig. 7 right)",
              pair(px, py),
-             "exact: whole-mass stops per period " + fmt(e.A) + "; per x-cycle / y-cycle (C) " +
-                 pair(e.Cx, e.Cy) + "; components per period (B) " + pair(e.Bx, e.By) +
-                 "; components per own cycle (D) " + pair(e.Dx, e.Dy) + ". Xia: A " + fmt(x.A) +
-                 ", C " + pair(x.Cx, x.Cy) + ", D " + pair(x.Dx, x.Dy),
+             "exact: whole-mass stops per common period " + fmt(e.A) +
+                 "; whole-mass stops per forcing cycle of x and of y " + pair(e.Cx, e.Cy) +
+                 "; stops of x' alone and of y' alone per period " + pair(e.Bx, e.By) +
+                 "; stops of x' per x-cycle and of y' per y-cycle " + pair(e.Dx, e.Dy) +
+                 ". Xia alpha 1e3: per period " + fmt(x.A) + ", per cycle of x and of y " +
+                 pair(x.Cx, x.Cy) + ", x' per x-cycle and y' per y-cycle " + pair(x.Dx, x.Dy),
              "The paper's numbers are the whole-mass stops in the common period divided by the "
-             "number of forcing cycles of each axis in it (reading C, docs/physics.md, errata "
+             "number of forcing cycles of each axis in it (docs/physics.md §errata "
              "11), at every phase phi_y tried; they are not counts of distinct stops of each "
              "velocity component. Each counted stop is a true stick (at rest, |F_in| <= mu_s, "
              "breakaway at mu_s, read from the motion).",
@@ -105,7 +112,7 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
     convergence_study(res, "fig7", load_scene(res.options(), file), S.exact, alpha, 1.0, 4.0);
 }
 
-// The phases are not in the caption (docs/physics.md, errata 10). With Omega_x != Omega_y a shift
+// The phases are not in the caption (docs/physics.md §errata 10). With Omega_x != Omega_y a shift
 // of time changes both, so the steady orbits form a one-parameter family: phi_y swept with phi_x =
 // 0 covers it. The exact model's reading-C counts per phase (no expectation: a measurement of what
 // the unstated phases could change).
@@ -137,8 +144,9 @@ json phase_sweep(Results& res, const std::string& side, const std::string& file,
   }
   res.note(side + " phase sweep (exact, reading C, phi_y = k pi): " + summary + " — the paper's " +
            pair(px, py) + " at " + std::to_string(same) + " of " + std::to_string(n) + " phases");
-  summary = "reading C at phi_y = " + summary + " (" + std::to_string(same) + " of " +
-            std::to_string(n) + " phases give the paper's " + pair(px, py) + ")";
+  summary = "reading C (whole-mass stops per forcing cycle of each axis) at phi_y = " + summary +
+            " (" + std::to_string(same) + " of " + std::to_string(n) + " phases give the paper's " +
+            pair(px, py) + ")";
   res.check("fig7_" + side + "_paper_pair_at_every_phase", same, n, 0.0, Kind::claim,
             "phases not in the caption: reading C of the exact model gives the paper's " +
                 pair(px, py) + " at " + std::to_string(same) + " of the " + std::to_string(n) +
@@ -165,7 +173,7 @@ int reproduce_fig7(const ReproOptions& options) {
       {"left", phase_sweep(res, "left", "fig7_left.toml", 2, 3, left_sweep)},
       {"right", phase_sweep(res, "right", "fig7_right.toml", 2, 4, right_sweep)}};
   res.assumption("phases", {{"phi_x", 0.0}, {"phi_y", 0.0}},
-                 "Not in the caption; zero as in Section 5.3 (docs/physics.md, errata 10).",
+                 "Not in the caption; zero as in Section 5.3 (docs/physics.md §errata 10).",
                  "Swept with the exact model (phi_x = 0; with unequal frequencies phi_y alone "
                  "spans the steady orbits; results.json phase_sensitivity). Left: " +
                      left_sweep + ". Right: " + right_sweep + ".");
@@ -177,7 +185,7 @@ int reproduce_fig7(const ReproOptions& options) {
                  "The alpha sweep of the convergence study lists the stop count per alpha.");
   res.assumption(
       "stop threshold (Xia)", "speed < 1e-3 of the peak speed for >= 1e-3 T",
-      "docs/physics.md, errata 9: a smooth model never has v == 0; the analysis' default.",
+      "docs/physics.md §errata 9: a smooth model never has v == 0; the analysis' default.",
       "The exact model needs no threshold (v == 0 exactly).");
   json table = json::object();
   one_side(res, "left", "fig7_left.toml", 2, 3, 6, alpha, table); // 6 stops in T = 20 pi (measured)

@@ -159,7 +159,7 @@ int reproduce_fig8(const ReproOptions& options) {
              "integrator-converged amplitude errors of the per-component model: " + xs +
                  "; stops " + fmt(s_top) + " instead of " + fmt(ce.whole) +
                  ". Isotropic variant: " + is + ", stops " + fmt(si_top),
-             "Eqs. (25)-(26) weight each velocity component separately (docs/physics.md, errata "
+             "Eqs. (25)-(26) weight each velocity component separately (docs/physics.md §errata "
              "6); with mu_s > mu_k the component crossing zero feels static friction while the "
              "mass slides, which lands the run on another stick-slip pattern (10 stops instead "
              "of 8) at every alpha from 1e3 on.",

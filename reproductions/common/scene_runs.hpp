@@ -10,9 +10,10 @@ namespace coulomb2d::repro {
 /// Stops in the last period, counted by their beginning time strictly inside the window (a stop
 /// that straddles the window start began in the previous period and recurs at its end).
 struct StopCounts {
-  double whole = 0, x = 0, y = 0;              ///< whole mass, |x'| alone, |y'| alone
-  double x_cycles = 0, y_cycles = 0;           ///< forcing cycles of each axis in the period
-  double per_x_cycle = 0, per_y_cycle = 0;     ///< the paper's apparent count (PHYSICS.md item 11)
+  double whole = 0, x = 0, y = 0;    ///< whole mass, |x'| alone, |y'| alone
+  double x_cycles = 0, y_cycles = 0; ///< forcing cycles of each axis in the period
+  double per_x_cycle = 0,
+         per_y_cycle = 0; ///< the paper's apparent count (docs/physics.md §errata 11)
   double x_per_x_cycle = 0, y_per_y_cycle = 0; ///< component stops per own forcing cycle
 };
 StopCounts stop_counts(const Run&);
