@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Write the figure report of coulomb2d (issue 7).
+"""Write the figure report of coulomb2d.
 
     python3 report/make_report.py --build BUILD --out report/generated
 
@@ -51,6 +51,7 @@ DENHARTOG = "denhartog"
 KNOWN_KEYS = {
     "figure", "title", "caption", "summary_of_claim", "command", "scenes", "assumptions",
     "checks", "claims", "figures", "convergence", "timing_seconds", "passed", "failed",
+    "regression_pins", "claims_failed", "pins_moved", "full_study",
 }
 
 STYLE = """
@@ -81,6 +82,8 @@ pre { background: #f5f7fa; border: 1px solid var(--line); border-radius: 4px; pa
 .v-doc { color: var(--doc); background: var(--doc-bg); }
 .v-none { color: var(--muted); background: #eceff3; }
 td.v-ok, td.v-bad, td.v-doc, td.v-none { font-weight: 600; }
+ul.checks { margin: 0; padding-left: 1em; font-size: .88em; }
+ul.checks li { white-space: nowrap; }
 figure { margin: 1em 0; }
 figure img { max-width: 100%; border: 1px solid var(--line); background: #fff; }
 figcaption { color: var(--muted); font-size: .92em; }
@@ -583,6 +586,61 @@ class Report:
                  "passed (reported)", "failed (reported)", "time / s"], rows,
                 attrs={"data-table": "summary-figures"})
 
+    def fold_begin(self, summary: str):
+        """A folded part (details/summary) in both the page and its Markdown twin."""
+        self.doc.raw(f"<details><summary>{esc(summary)}</summary>",
+                     f"<details><summary>{md_esc(summary)}</summary>\n")
+
+    def fold_end(self):
+        self.doc.raw("</details>", "</details>\n")
+
+    def claims_table(self, f: dict):
+        """Each claim with the checks it rests on (and how they came out) and its computed verdict."""
+        fn = f["_name"]
+        src = lambda *parts: f"{fn}#{pointer(*parts)}"
+        claims = f.get("claims") or []
+        if not (isinstance(claims, list) and claims):
+            self.doc.para("This reproduction states no claim.")
+            return
+        verdict_of = {c.get("name"): c.get("verdict") for c in f["checks"] if isinstance(c, dict)}
+        rows = []
+        for i, c in enumerate(claims):
+            if not isinstance(c, dict):
+                continue
+            row = []
+            for k in ("claim", "paper", "ours"):
+                row.append(Cell(c.get(k), src("claims", i, k), key=k) if k in c else Cell(text=""))
+            row.append(Cell(c.get("verdict"), src("claims", i, "verdict"), key="verdict", verdict=True)
+                       if "verdict" in c else Cell(text="—", verdict=True))
+            names = [e.get("name") if isinstance(e, dict) else str(e) for e in c.get("checks") or []]
+            items_h, items_m = [], []
+            for n in names:
+                v = verdict_of.get(n, "missing")
+                items_h.append(f'<li><a href="#{esc(fn)}-check-{esc(slug(str(n)))}"><code>{esc(n)}</code></a> '
+                               f'<span class="verdict {verdict_class(v)}">{esc(v)}</span></li>')
+                items_m.append(f"`{md_esc(n)}` {verdict_symbol(v)}")
+            row.append(Cell(html_text="<ul class=\"checks\">" + "".join(items_h) + "</ul>" if names
+                            else "<em>none</em>", md="; ".join(items_m) or "none", key="checks"))
+            row.append(Cell(c.get("explanation"), src("claims", i, "explanation"), key="explanation")
+                       if "explanation" in c else Cell(text=""))
+            rows.append(row)
+        self.doc.table(["claim", "paper", "measured", "verdict", "the checks it rests on", "why"], rows,
+                       attrs={"data-table": "claims", "data-figure": fn})
+
+    def pins_table(self, f: dict):
+        fn = f["_name"]
+        pins = f.get("regression_pins") or []
+        if not (isinstance(pins, list) and pins):
+            return
+        self.doc.heading(3, "Regression pins (decide no verdict)", anchor=f"{fn}-pins", toc=False)
+        self.doc.para("The program's own earlier output, pinned so that a change shows: not evidence for any "
+                      "claim above. A moved pin makes the reproduction exit 1 until it is reviewed.")
+        cols = ["name", "value", "pinned", "tolerance", "status", "note"]
+        rows = [[Cell(p[k], f"{fn}#{pointer('regression_pins', i, k)}", key=k, verdict=(k == "status"))
+                 if k in p else Cell(text="") for k in cols]
+                for i, p in enumerate(pins) if isinstance(p, dict)]
+        self.doc.table(cols, rows, attrs={"data-table": "pins", "data-figure": fn})
+
     def figure_section(self, f: dict):
         d = self.doc
         fn = f["_name"]
@@ -597,84 +655,34 @@ class Report:
         else:
             d.heading(2, f"{fn}: {title}" if title != fn else fn, anchor=f"fig-{fn}")
         d.raw(f'<section data-figure="{esc(fn)}">', None)
+        # 1. the paper's caption, our figure, the claims with their checks
         if f.get("caption"):
             d.quote(str(f["caption"]), "The paper's caption:")
+        conv = f.get("convergence") if isinstance(f.get("convergence"), dict) else {}
+        conv_images = set()
+        for e in conv.get("figures") or []:
+            if isinstance(e, dict):
+                conv_images |= {e.get("png"), e.get("svg")} - {None}
+        own = [e for e in (f.get("figures") or [])
+               if not (isinstance(e, dict) and ({e.get("png"), e.get("svg")} & conv_images))]
+        if own:
+            self.figure_block(own, folder, fn, fn)
         if f.get("summary_of_claim"):
             d.para(str(f["summary_of_claim"]))
-        # scenes
-        scenes = f.get("scenes") or []
-        if isinstance(scenes, list) and scenes:
-            d.heading(3, "Scenes", anchor=f"{fn}-scenes", toc=False)
-            cols = []
-            for s in scenes:
-                if isinstance(s, dict):
-                    for k in s:
-                        if k not in cols and not isinstance(s[k], (dict, list)):
-                            cols.append(k)
-            rows = []
-            texts = []
-            for i, s in enumerate(scenes):
-                if not isinstance(s, dict):
-                    continue
-                row = []
-                for k in cols:
-                    if k not in s:
-                        row.append(Cell(text=""))
-                    elif k == "file" and isinstance(s[k], str):
-                        rel = self.scene_file(folder, s[k], fn)
-                        if rel:
-                            row.append(Cell(html_text=f'<a href="{esc(rel)}">{esc(Path(s[k]).name)}</a>',
-                                            md=f"[{md_esc(Path(s[k]).name)}]({rel})", key="file"))
-                            texts.append((rel, (self.out / rel).read_text(encoding="utf-8", errors="replace")))
-                        else:
-                            row.append(Cell(s[k], src("scenes", i, k), key=k))
-                    elif isinstance(s[k], (dict, list)):
-                        row.append(Cell(text=full_form(s[k])))
-                    else:
-                        row.append(Cell(s[k], src("scenes", i, k), key=k))
-                rows.append(row)
-            d.table(cols, rows, attrs={"data-table": "scenes", "data-figure": fn})
-            self.scene_readings(fn, scenes)
-            seen = set()
-            for rel, text in texts:
-                if rel in seen:
-                    continue
-                seen.add(rel)
-                d.raw(f"<details><summary>{esc(Path(rel).name)}</summary><pre><code>{esc(text)}</code></pre></details>",
-                      None)
-        # command
-        if f.get("command"):
-            d.heading(3, "Regenerate", anchor=f"{fn}-command", toc=False)
-            d.code(str(f["command"]))
-        # figures
-        if f.get("figures"):
-            d.heading(3, "Our figures", anchor=f"{fn}-figures", toc=False)
-            self.figure_block(f["figures"], folder, fn, fn)
-        # checks
+        d.heading(3, "Claims and the evidence they rest on", anchor=f"{fn}-claims", toc=False)
+        self.claims_table(f)
+        self.pins_table(f)
+        # 2. the details, folded
+        checks = f["checks"]
+        n_fail = sum(1 for c in checks if isinstance(c, dict) and c.get("verdict") != "pass")
         d.heading(3, "Checks", anchor=f"{fn}-checks", toc=False)
+        self.fold_begin(f"{len(checks)} checks, {n_fail} failed: name, value, tolerance, verdict, "
+                        f"what each compares and why its tolerance")
         self.checks_table(f)
-        # claims
-        claims = f.get("claims") or []
-        if isinstance(claims, list) and claims:
-            d.heading(3, "The paper's claims", anchor=f"{fn}-claims", toc=False)
-            rows = []
-            for i, c in enumerate(claims):
-                if not isinstance(c, dict):
-                    continue
-                row = []
-                for k in ("claim", "paper", "ours"):
-                    row.append(Cell(c.get(k), src("claims", i, k), key=k) if k in c else Cell(text=""))
-                row.append(Cell(c.get("verdict"), src("claims", i, "verdict"), key="verdict", verdict=True)
-                           if "verdict" in c else Cell(text="—", verdict=True))
-                row.append(Cell(c.get("explanation"), src("claims", i, "explanation"), key="explanation")
-                           if "explanation" in c else Cell(text=""))
-                rows.append(row)
-            d.table(["claim", "paper", "ours", "verdict", "explanation"], rows,
-                    attrs={"data-table": "claims", "data-figure": fn})
-        # assumptions
+        self.fold_end()
         assumptions = f.get("assumptions") or []
         if isinstance(assumptions, list) and assumptions:
-            d.heading(3, "Assumptions", anchor=f"{fn}-assumptions", toc=False)
+            d.heading(3, "Assumptions where the paper is silent", anchor=f"{fn}-assumptions", toc=False)
             cols = ["name", "value", "why", "sensitivity"]
             for a in assumptions:
                 if isinstance(a, dict):
@@ -687,16 +695,15 @@ class Report:
                              if k in a and not isinstance(a[k], (dict, list))
                              else Cell(text=full_form(a[k]) if k in a else "") for k in cols])
             d.table(cols, rows, attrs={"data-table": "assumptions", "data-figure": fn})
-        # convergence
-        conv = f.get("convergence")
-        if isinstance(conv, dict) and conv:
+        if conv:
             d.heading(3, "Convergence", anchor=f"{fn}-convergence", toc=False)
             if conv.get("figures"):
                 self.figure_block(conv["figures"], folder, fn, f"{fn} convergence")
-            labels = {"alpha": "Xia against exact, over alpha",
+            labels = {"alpha": "Xia (per-component weight) against exact, over alpha",
                       "alpha_isotropic": "Xia's isotropic variant against exact, over alpha",
                       "alpha_reference": "the exact reference of the alpha sweeps",
-                      "dt": "fixed-step methods, over dt", "rtol": "adaptive methods, over rtol",
+                      "points": "every alpha point (integrator-converged or not, with its runs)",
+                      "fits": "fitted rates per scene and weight",
                       "dt_rk4": "rk4 on Xia's model, over dt",
                       "rtol_dopri5": "dopri5 on Xia's model, over rtol",
                       "dt_moreau": "Moreau-Jean on the exact model, over dt",
@@ -704,6 +711,7 @@ class Report:
                       "reference_solvers": "reference solutions of the step sweeps",
                       "orders": "observed orders (fitted log-log slopes)"}
             simple = [k for k, v in conv.items() if k != "figures" and not isinstance(v, (dict, list))]
+            self.fold_begin("the convergence tables")
             if simple:
                 d.heading(4, "study settings", anchor=f"{fn}-convergence-settings", toc=False)
                 d.table(["key", "value"], [[Cell(text=k), Cell(conv[k], src("convergence", k), key=k)]
@@ -713,17 +721,70 @@ class Report:
                 if k == "figures" or k in simple:
                     continue
                 self.generic(v, fn, pointer("convergence", k), labels.get(k, k.replace("_", " ")))
-        # everything else
+            self.fold_end()
+        scenes = f.get("scenes") or []
+        if isinstance(scenes, list) and scenes:
+            d.heading(3, "Scenes and what each run gave", anchor=f"{fn}-scenes", toc=False)
+            self.fold_begin(f"{len(scenes)} runs: solver, status, orbit, extremes, stops, stick "
+                            f"intervals, the scene files")
+            self.scenes_part(f, scenes)
+            self.fold_end()
         extra = [k for k in f if k not in KNOWN_KEYS and not k.startswith("_")]
-        simple = [k for k in extra if not isinstance(f[k], (dict, list))]
-        if simple:
-            d.heading(4, "other values", anchor=f"{fn}-other", toc=False)
-            d.table(["key", "value"], [[Cell(text=k), Cell(f[k], src(k), key=k)] for k in simple],
-                    attrs={"data-table": "generic", "data-source": fn})
-        for k in extra:
-            if k not in simple:
-                self.generic(f[k], fn, pointer(k), k.replace("_", " "))
+        if extra:
+            d.heading(3, "Other values", anchor=f"{fn}-other", toc=False)
+            self.fold_begin(", ".join(k.replace("_", " ") for k in extra))
+            simple = [k for k in extra if not isinstance(f[k], (dict, list))]
+            if simple:
+                d.table(["key", "value"], [[Cell(text=k), Cell(f[k], src(k), key=k)] for k in simple],
+                        attrs={"data-table": "generic", "data-source": fn})
+            for k in extra:
+                if k not in simple:
+                    self.generic(f[k], fn, pointer(k), k.replace("_", " "))
+            self.fold_end()
+        if f.get("command"):
+            d.heading(3, "Regenerate", anchor=f"{fn}-command", toc=False)
+            d.code(str(f["command"]))
         d.raw("</section>", None)
+
+    def scenes_part(self, f: dict, scenes: list):
+        d = self.doc
+        fn = f["_name"]
+        folder: Path = f["_dir"]
+        src = lambda *parts: f"{fn}#{pointer(*parts)}"
+        cols = []
+        for s in scenes:
+            if isinstance(s, dict):
+                for k in s:
+                    if k not in cols and not isinstance(s[k], (dict, list)):
+                        cols.append(k)
+        rows, texts = [], []
+        for i, s in enumerate(scenes):
+            if not isinstance(s, dict):
+                continue
+            row = []
+            for k in cols:
+                if k not in s:
+                    row.append(Cell(text=""))
+                elif k == "file" and isinstance(s[k], str):
+                    rel = self.scene_file(folder, s[k], fn)
+                    if rel:
+                        row.append(Cell(html_text=f'<a href="{esc(rel)}">{esc(Path(s[k]).name)}</a>',
+                                        md=f"[{md_esc(Path(s[k]).name)}]({rel})", key="file"))
+                        texts.append((rel, (self.out / rel).read_text(encoding="utf-8", errors="replace")))
+                    else:
+                        row.append(Cell(s[k], src("scenes", i, k), key=k))
+                else:
+                    row.append(Cell(s[k], src("scenes", i, k), key=k))
+            rows.append(row)
+        d.table(cols, rows, attrs={"data-table": "scenes", "data-figure": fn})
+        self.scene_readings(fn, scenes)
+        seen = set()
+        for rel, text in texts:
+            if rel in seen:
+                continue
+            seen.add(rel)
+            d.raw(f"<details><summary>{esc(Path(rel).name)}</summary><pre><code>{esc(text)}</code></pre></details>",
+                  None)
 
     def scene_readings(self, fn: str, scenes: list):
         """The nested parts of the scene entries (e.g. "summary"): one row per reading, one
@@ -799,7 +860,7 @@ class Report:
                 else:
                     row.append(Cell(c[k], f"{fn}#{pointer('checks', i, k)}", key=k, verdict=(k == "verdict")))
             rows.append(row)
-            rattrs.append({"data-check": str(i)})
+            rattrs.append({"data-check": str(i), "id": f"{fn}-check-{slug(str(c.get('name', i)))}"})
         self.doc.table(cols + extra, rows, attrs={"data-table": "checks", "data-figure": fn},
                        row_attrs=rattrs)
 
@@ -810,7 +871,7 @@ class Report:
         bj = bench / "benchmark.json"
         have_any = False
         cmd_hint = ("ctest --test-dir build -L benchmark   # smoke run, seconds\n"
-                    "# the full run: the command documented in bench/ (issue 6)")
+                    "./scripts/bench.sh                    # the full grid (minutes)")
         if bench.is_dir():
             # the plots
             imgs = sorted(p for p in bench.rglob("*") if p.suffix.lower() in (".png", ".svg") and p.is_file())
@@ -822,22 +883,21 @@ class Report:
                 d.heading(3, "Diagrams", anchor="bench-diagrams", toc=False)
                 entries = [dict(v, caption=k.name.replace("_", " ")) for k, v in sorted(by_stem.items())]
                 self.figure_block(entries, bench, "bench", "bench")
-            # what to choose
-            for name in ("choose.json", "choose.md"):
-                p = bench / name
-                if not p.is_file():
-                    continue
+            # what to choose: choose.json as a table (choose.md only when there is no JSON)
+            grid = self.bench_grid(bj)
+            cj, cm = bench / "choose.json", bench / "choose.md"
+            if cj.is_file() or cm.is_file():
                 have_any = True
                 d.heading(3, "What to choose for which accuracy", anchor="choose", toc=False)
-                if name.endswith(".json"):
-                    try:
-                        self.generic(self.load_json(p), "choose", "", None)
-                    except ValueError as e:
-                        self.warn(f"{p}: not valid JSON: {e}")
-                else:
-                    text = p.read_text(encoding="utf-8", errors="replace")
-                    d.raw(markdown_to_html(text), text.strip() + "\n")
-                break
+                d.para(grid)
+            if cj.is_file():
+                try:
+                    self.choose_table(self.load_json(cj))
+                except ValueError as e:
+                    self.warn(f"{cj}: not valid JSON: {e}")
+            elif cm.is_file():
+                text = cm.read_text(encoding="utf-8", errors="replace")
+                d.raw(markdown_to_html(text), text.strip() + "\n")
             if bj.is_file():
                 have_any = True
                 try:
@@ -852,6 +912,58 @@ class Report:
                   f'<code>{esc(self.build)}/bench/</code>. Run them with:</p>',
                   f"**Benchmarks not run** — nothing in `bench/` of the build folder. Run them with:\n")
             d.code(cmd_hint)
+
+    def bench_grid(self, bj: Path) -> str:
+        """Which grid the benchmark results come from: the context's "grid" when work_precision
+        writes one, else inferred from the number of cases (the smoke grid has a few dozen, the
+        full grid of scripts/bench.sh several hundred)."""
+        try:
+            data = self.load_json(bj) if bj.is_file() else None
+        except ValueError:
+            data = None
+        if not isinstance(data, dict):
+            return "The grid these results come from is unknown (no benchmark.json beside them)."
+        grid = (data.get("context") or {}).get("grid")
+        names = {str(b.get("run_name", b.get("name"))) for b in data.get("benchmarks") or []
+                 if isinstance(b, dict)}
+        if grid:
+            how = f"the {grid} grid (work_precision's context)"
+        else:
+            how = ("the full grid of scripts/bench.sh" if len(names) > 200 else
+                   "the smoke grid of ctest bench_smoke, not the full grid") + \
+                  f" (inferred from its {len(names)} cases)"
+        tail = "" if "full" in how and "not" not in how else (
+            " Its picks are from a thin grid and may differ from the full grid's: run scripts/bench.sh "
+            "(it writes the same folder) for those.")
+        return f"From {how}, {len(names)} cases.{tail}"
+
+    def choose_table(self, data: dict):
+        """choose.json: per scene and target error, the cheapest configuration overall and the
+        cheapest of Xia's model, with its CPU time per period and its error."""
+        d = self.doc
+        if data.get("error") or data.get("time"):
+            d.para(f"Error: {data.get('error', '?')}. Time: {data.get('time', '?')}.")
+        scenes = data.get("scenes") if isinstance(data.get("scenes"), dict) else {}
+        for scene, rows_in in scenes.items():
+            d.heading(4, f"scene {scene}", anchor=f"choose-{slug(scene)}", toc=False)
+            rows = []
+            for i, r in enumerate(rows_in if isinstance(rows_in, list) else []):
+                if not isinstance(r, dict):
+                    continue
+                p = lambda *k: f"choose#{pointer('scenes', scene, i, *k)}"
+                row = [Cell(r.get("target"), p("target"), key="target")]
+                for which in ("any", "xia"):
+                    c = r.get(which)
+                    if not isinstance(c, dict):
+                        row += [Cell(text="none reaches it"), Cell(text=""), Cell(text="")]
+                        continue
+                    row += [Cell(c.get("name"), p(which, "name"), key="name"),
+                            Cell(c.get("cpu_per_period_s"), p(which, "cpu_per_period_s"), key="cpu"),
+                            Cell(c.get("error"), p(which, "error"), key="error")]
+                rows.append(row)
+            d.table(["target error", "cheapest configuration", "CPU s / period", "its error",
+                     "cheapest of Xia's model", "CPU s / period", "its error"], rows,
+                    attrs={"data-table": "choose", "data-scene": scene})
 
     def benchmark_tables(self, data: dict):
         d = self.doc
@@ -892,7 +1004,7 @@ class Report:
             groups.setdefault(m.group(1) if m else "", []).append((i, b))
         d.heading(3, "Measurements", anchor="bench-measurements", toc=False)
         d.para(f"From benchmark.json ({len(chosen)} cases, {note}); times as Google Benchmark reports "
-               f"them, counters as the benchmarks define them (issue 6).")
+               f"them, counters as the benchmarks define them.")
         for scene, rows_in in groups.items():
             if scene:
                 d.heading(4, f"scene {scene}", anchor=f"bench-scene-{slug(scene)}", toc=False)
@@ -931,8 +1043,8 @@ class Report:
         except (OSError, ValueError) as e:
             self.warn(f"{path}: {e}")
             return
-        d.para("From ../shared/PHYSICS.md, in our words, each with the reading the code uses and the "
-               "test that pins it.")
+        d.para("The readings of the paper, numbered as in docs/physics.md §errata 1-11: each in our "
+               "words, with the reading the code uses and the test that pins it.")
         rows = []
         for i, it in enumerate(data.get("items", [])):
             test, file = it.get("test"), it.get("file")

@@ -14,7 +14,10 @@ Checks, independently of the generator's code:
   that pointer: data-value decodes to the same JSON value (type and bits), the title holds its
   full form, and the text shown is its full form or, for a float, its %.6g form;
 * every check of every results.json is a row of that figure's checks table with all its values,
-  every claim is in the figure's claims table and in the summary table;
+  every claim is in the figure's claims table and in the summary table, ahead of the checks
+  table; each claim's verdict is what the checks it names give (recomputed here); every
+  regression pin is in the figure's pins table;
+* no image is shown twice; the text cites no file outside the repository (PHYSICS.md, ../shared);
 * the Markdown twin README.md references the same set of images and shows every check's name and
   full value; the errata table has a row per errata item, marked "not yet pinned" when no test.
 Prints one line per problem; exit code 1 when there is any.
@@ -395,6 +398,47 @@ def check_report(report: Path, build: Path, errata: Path | None = None) -> list[
                 errors.append(f"{fn}: results.json names '{n}', which does not exist in the build")
             elif p.read_bytes() not in referenced_bytes:
                 errors.append(f"{fn}: image '{n}' is not in the page")
+    # each image once: a figure shown twice doubles the page for nothing
+    counts: dict[str, int] = {}
+    for s in page.images:
+        counts[s] = counts.get(s, 0) + 1
+    for s, n in counts.items():
+        if n > 1:
+            errors.append(f"index.html: image '{s}' is shown {n} times")
+    # the page stands alone: no reference to files outside the repository
+    text_all = "".join(page.text_chunks)
+    for bad in ("PHYSICS.md", "../shared", "/work/shared"):
+        if bad in text_all:
+            errors.append(f"index.html: the text refers to '{bad}' (cite docs/physics.md §errata N)")
+    for fn, data in figures.items():
+        if not isinstance(data, dict):
+            continue
+        # the claims (with their evidence) come before the long tables of the section
+        order = [t["attrs"].get("data-table") for t in page.tables
+                 if t["attrs"].get("data-figure") == fn]
+        if data.get("claims") and "claims" in order and "checks" in order \
+                and order.index("claims") > order.index("checks"):
+            errors.append(f"{fn}: the checks table comes before the claims table")
+        # each claim's verdict follows from the checks it names (recomputed here)
+        verdict_of = {c.get("name"): c.get("verdict") for c in data.get("checks", [])
+                      if isinstance(c, dict)}
+        for i, cl in enumerate(data.get("claims") or []):
+            if not isinstance(cl, dict) or "checks" not in cl:
+                continue
+            names = [e.get("name") if isinstance(e, dict) else e for e in cl["checks"]]
+            ok = bool(names) and all(verdict_of.get(n) == "pass" for n in names)
+            want = ("reproduced" if cl.get("paper_statement_holds", True) else "documented discrepancy") \
+                if ok else "fail"
+            if cl.get("verdict") != want:
+                errors.append(f"{fn}: claim {i} ({cl.get('claim')}) says '{cl.get('verdict')}' but its "
+                              f"checks give '{want}'")
+        # the regression pins are in their own table
+        pins = data.get("regression_pins") or []
+        cells = cells_in("pins", fn)
+        for i, p in enumerate(pins if isinstance(pins, list) else []):
+            if f"{fn}#/regression_pins/{i}/value" not in cells:
+                errors.append(f"{fn}: regression pin {i} ({p.get('name')}) is not in the pins table")
+
     for sec in page.sections:
         if sec not in figures:
             errors.append(f"the page has a section for '{sec}' but the build has no {sec}/results.json")

@@ -169,10 +169,46 @@ def main() -> int:
 
     d = fresh("dropped-row")
     h = (d / "index.html").read_text()
-    h2 = re.sub(r'<tr data-check="4">.*?</tr>', "", h, count=1)
+    h2 = re.sub(r'<tr data-check="4"[^>]*>.*?</tr>', "", h, count=1)
     assert h2 != h
     (d / "index.html").write_text(h2)
     expect_errors(d, build, "a checks row removed from the page", r"check 4 \(tiny\)")
+
+    d = fresh("duplicate-image")
+    edit(d / "index.html", "</main>", '<img src="fig6/fig6.png" alt="again"></main>')
+    expect_errors(d, build, "an image shown twice", r"fig6/fig6\.png' is shown 2 times")
+
+    d = fresh("shared-reference")
+    edit(d / "index.html", "</main>", "<p>see PHYSICS.md item 5</p></main>")
+    expect_errors(d, build, "a reference to a file outside the repository", r"refers to 'PHYSICS\.md'")
+
+    b8 = work / "build-typed-verdict"
+    shutil.copytree(build, b8)
+    j = json.loads((b8 / "reproductions/fig6/results.json").read_text())
+    j["claims"][2]["verdict"] = "reproduced"  # its check failed: a typed verdict
+    (b8 / "reproductions/fig6/results.json").write_text(json.dumps(j))
+    r = make(b8, work / "out-typed-verdict")
+    expect_errors(work / "out-typed-verdict", b8, "a claim whose verdict does not follow from its checks",
+                  r"claim 2 .* says 'reproduced' but its checks give 'fail'")
+
+    d = fresh("pin-dropped")
+    h = (d / "index.html").read_text()
+    h2 = re.sub(r'<td[^>]*data-src="fig6#/regression_pins/1/value"[^>]*>[^<]*</td>', "<td></td>", h, count=1)
+    assert h2 != h
+    (d / "index.html").write_text(h2)
+    expect_errors(d, build, "a regression pin missing from its table", r"regression pin 1 \(stops_pinned\)")
+
+    d = fresh("claims-after-checks")
+    h = (d / "index.html").read_text()
+    sec = h.index('<section data-figure="fig6">')
+    ci = h.index('<div class="scroll"><table data-table="claims" data-figure="fig6"', sec)
+    ce = h.index("</table></div>", ci) + len("</table></div>")
+    claims_html = h[ci:ce]
+    h = h[:ci] + h[ce:]
+    end = h.index("</section>", sec)
+    h = h[:end] + claims_html + h[end:]
+    (d / "index.html").write_text(h)
+    expect_errors(d, build, "the claims table after the checks table", r"fig6: the checks table comes before")
 
     d = fresh("unbalanced")
     edit(d / "index.html", "</td></tr>", "</tr>")
