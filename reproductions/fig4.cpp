@@ -182,11 +182,11 @@ int reproduce_fig4(const ReproOptions& options) {
                     "moves Xia's orbit");
   res.check_at_most("fig4_xia_orbit_nearly_line", S.xia.an.shape.line_residual, 1e-2,
                     Kind::quantitative,
-                    "still visually a straight segment (residual 4.7e-4 at alpha 1e3)");
-  res.check_at_most("fig4_xia_amplitude_error", rel_err(S.xia.an.max_abs_x, E.an.max_abs_x), 0.02,
-                    Kind::quantitative,
-                    "Xia (alpha 1e3) against the exact amplitude, relative (5.8e-3 measured; "
-                    "the alpha sweep shows how it falls)");
+                    "still visually a straight segment: a width of 1e-2 of the extent is about a "
+                    "line's width in the paper's panels (residual 4.7e-4 at alpha 1e3)");
+  res.pin("fig4_xia_amplitude_error", rel_err(S.xia.an.max_abs_x, E.an.max_abs_x), 5.8e-3, 5e-4,
+          "Xia (alpha 1e3, the scene's rtol) against the exact amplitude, relative; the alpha "
+          "sweep's integrator-converged points show how it falls");
 
   res.claim({"The orbit is a straight line segment",
              "straight line (slope beta_y/beta_x)",

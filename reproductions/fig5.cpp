@@ -101,10 +101,9 @@ int reproduce_fig5(const ReproOptions& options) {
   res.note("xia radius " + fmt(L.xia.an.max_abs_x, 10) + " (rel. error " +
            fmt(rel_err(L.xia.an.max_abs_x, circle.radius), 3) + "), iso " +
            fmt(L.iso.an.max_abs_x, 10));
-  res.check_at_most("fig5_left_xia_radius", rel_err(L.xia.an.max_abs_x, circle.radius), 0.05,
-                    Kind::quantitative,
-                    "Xia's model (alpha 1e3) against the closed-form radius: within 5% (1.2% "
-                    "measured; the alpha sweep of the convergence study shows how it falls)");
+  res.pin("fig5_left_xia_radius", rel_err(L.xia.an.max_abs_x, circle.radius), 0.0121, 0.001,
+          "Xia's model (alpha 1e3, the scene's rtol) against the closed-form radius, relative; "
+          "the alpha sweep's integrator-converged points show how it falls");
   // On the circle the isotropic weight is sech(alpha |v|) = sech(1e3 * 0.047) ~ 8e-21: the
   // model is the exact law there, and its radius error is dopri5's at rtol 1e-8 on an attracting
   // orbit (1.4e-11 measured); 1e-9 (70x).

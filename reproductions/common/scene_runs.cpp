@@ -89,12 +89,25 @@ void check_runs_finished(Results& res, const std::string& prefix, const SceneRun
 }
 
 void check_invariants(Results& res, const std::string& prefix, const SceneRuns& s) {
-  // Energy balance over each recorded period (issue 8), with the friction power from the law
-  // at the interpolated state (energy.hpp), so it tests the trajectory, not an identity.
-  // Exact model: 1e-9 relative (closed-form or rtol-1e-12 slides, events to ~1e-13). Xia's models
-  // at rtol 1e-8: the balance is as good as the integration, a few 1e-8 per period; we require
-  // 1e-6 (margin for the ~1e3 steps of a period). The literal reading runs rk4 across its
-  // discontinuity: reported, not checked.
+  // Energy balance over each recorded period, with the friction power from the law at the
+  // interpolated state (energy.hpp), so it tests the trajectory, not an identity. The residual is
+  // the quadrature (Gauss-Legendre) of the trajectory's defect on its quintic Hermite dense
+  // output, so it is bounded by the integration's accepted local errors and by the interpolant:
+  //  - exact/event-2d: local errors below rtol = 1e-12 of the state per step, on an attracting
+  //    orbit: tolerance rtol (measured 2.4e-15 on the circle ... 1.0e-13 on Fig. 7 right: the
+  //    circle's slides are so smooth that the bound is 400x above; a-priori nothing tighter);
+  //  - exact/analytic-1d: closed-form slides, so the interpolant is the limit: a quintic Hermite
+  //    on the output grid h <= T/64 errs by h^6/46080 |x^(6)|, 1.6e-10 of the scale for Fig. 4
+  //    (h = 0.14): tolerance 1e-9 (measured 5.4e-11);
+  //  - Xia's models (dopri5, rtol 1e-8): local errors below rtol: tolerance 1e-8 (measured
+  //    2.9e-13 on the circle ... 1.3e-10 on Fig. 4: the dense output of dopri5's steps resolves
+  //    the smooth motion far better than rtol where the sech layer is not crossed).
+  // The literal reading runs rk4 across its discontinuity: reported, not checked.
+  auto tolerance = [](const Run& r) {
+    if (r.sol.solver == "exact/event-2d") return 1e-12;
+    if (r.sol.solver == "exact/analytic-1d") return 1e-9;
+    return 1e-8;
+  };
   for (const Run* r : {&s.exact, &s.xia, &s.iso, &s.literal}) {
     if (!r->sol.ok() || !r->an.period) continue;
     const double T = *r->an.period;
@@ -110,8 +123,9 @@ void check_invariants(Results& res, const std::string& prefix, const SceneRuns& 
                " periods (rk4 across the sign law: not checked)");
       res.extra()["energy_balance_literal"] = worst;
     } else {
-      res.check_at_most(name, worst, r == &s.exact ? 1e-9 : 1e-6, Kind::quantitative,
-                        "max over the recorded periods of |work - dE - dissipation| / scale");
+      res.check_at_most(name, worst, tolerance(*r), Kind::quantitative,
+                        "max over the recorded periods of |work - dE - dissipation| / scale (" +
+                            r->sol.solver + ")");
     }
   }
   check_motion_law(res, prefix + "_exact", s.exact);
