@@ -8,12 +8,13 @@
 // phase), accepted into a class by their exact orbit. For each scene, both weightings (per
 // velocity component, Eqs. 25-26, and isotropic, sech(alpha |v|)) at each alpha give an
 // integrator-converged answer (alpha_points.hpp: the integrator tolerance refined, dopri5 and
-// rosenbrock4 cross-checked, until the answer stops changing; an unconverged point is reported
-// and left out). The model's error is max(|max|x| - exact|, |max|y| - exact|) against the exact
-// event solver's steady orbit (rtol 1e-12). Per scene: the fitted rate err ~ alpha^p over the
-// converged points from alpha 1e2 on, with its standard error, and the ratio of the error at the
-// largest converged alpha to the error at alpha 1e3 (a model converging at any rate alpha^-0.3
-// or faster loses at least half of it over three decades).
+// rosenbrock4 cross-checked, until the answer stops changing; an unconverged point, or one whose
+// error is below 1e-8 of the orbit size, is reported and left out of the fits). The model's error
+// is max(|max|x| - exact|, |max|y| - exact|) against the exact event solver's steady orbit (rtol
+// 1e-12). Per scene: the fitted rate err ~ alpha^p over the converged points from alpha 1e2 on,
+// with its standard error, and the ratio of the error at the largest converged alpha to the error
+// at alpha 1e3 (a model converging at any rate alpha^-0.3 or faster loses at least half of it over
+// three decades).
 //
 // Default (label reproduction): one random scene per class and Fig. 8, alpha 1e2, 3e2, 1e3.
 // --full (label slow): the paper's scenes and three random scenes per class, alpha 1e1 ... 1e7.
@@ -218,9 +219,9 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
   std::map<std::string, Series1> series; // "<case>|<model>" -> converged points
   for (const Case& c : cases)
     for (Model m : {Model::xia, Model::xia_isotropic}) {
-      // Larger alpha is harder for the integrator: once a point has not converged (its error
-      // is below what the ladder resolves, or the runs are not steady), the larger alphas of
-      // that scene and weight are not run, and are recorded as skipped.
+      // Larger alpha is harder for the integrator: once a point has not converged (the runs
+      // are not steady, or the rungs disagree), or its error is below what the ladder resolves,
+      // the larger alphas of that scene and weight are not run, and are recorded as skipped.
       std::string stopped;
       for (double a : alphas) {
         json r;
@@ -228,6 +229,7 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
           r = {{"alpha", a},
                {"model", std::string(to_string(m))},
                {"integrator_converged", false},
+               {"error_resolved", false},
                {"finished", false},
                {"verdict", "skipped: " + stopped},
                {"err_amplitude", nullptr},
@@ -236,9 +238,13 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
           const AlphaPoint p =
               converged_point(c.scene, c.exact, m, a, default_ladder(a, full), c.scene.run.periods);
           r = p.to_json();
-          if (p.converged) {
+          if (p.resolved) {
             series[c.name + "|" + std::string(to_string(m))].alpha.push_back(a);
             series[c.name + "|" + std::string(to_string(m))].err.push_back(p.err);
+          } else if (p.converged) {
+            stopped = "at alpha " + fmt(a) +
+                      " the error was already below what the integrators "
+                      "resolve (1e-8 of the orbit size)";
           } else {
             stopped = "alpha " + fmt(a) + " was not integrator-converged";
           }

@@ -35,6 +35,7 @@ json AlphaPoint::to_json() const {
           {"model", std::string(to_string(model))},
           {"finished", finished},
           {"integrator_converged", converged},
+          {"error_resolved", resolved},
           {"verdict", verdict},
           {"method", method},
           {"rtol", rtol},
@@ -159,6 +160,8 @@ AlphaPoint converged_point(const Scene& base, const Run& exact, Model model, dou
   p.stick_fraction = shown.stick;
   p.stops = shown.stops;
   p.err = shown.err;
+  p.resolved = p.converged && p.err >= 1e-8 * scale;
+  if (p.converged && !p.resolved) p.verdict += ", error below 1e-8 of the orbit size (unresolved)";
   p.err_stick = std::abs(shown.stick - exact.an.stick_fraction);
   p.err_stops = std::abs(shown.stops - exact.an.stops_per_period);
   return p;

@@ -31,8 +31,11 @@ struct AlphaPoint {
   json runs = json::array(); ///< every rung: method, rtol, status, steady, answer, seconds
   bool finished = false;     ///< the accepted rungs finished and are steady
   bool converged = false;    ///< the answer stopped changing (integrator-converged)
-  std::string verdict;       ///< why (not) converged, in words
-  std::string method;        ///< the rung whose answer is reported
+  /// The error is at least 1e-8 of the orbit's size: above what the ladder can attribute to the
+  /// model (its convergence allowance is 1e-9 of the size). An unresolved error is not fitted.
+  bool resolved = false;
+  std::string verdict; ///< why (not) converged, in words
+  std::string method;  ///< the rung whose answer is reported
   double rtol = 0.0;
   double max_abs_x = 0.0, max_abs_y = 0.0, stick_fraction = 0.0, stops = 0.0;
   double err = 0.0;       ///< max(|max|x| - exact|, |max|y| - exact|)

@@ -664,7 +664,7 @@ void convergence_study(Results& res, const std::string& fig, const Scene& scene,
   for (const char* key : {"alpha", "alpha_isotropic"}) {
     std::vector<double> a, e;
     for (const auto& r : c[key])
-      if (r["integrator_converged"].get<bool>() && r["err_amplitude"].is_number()) {
+      if (r["error_resolved"].get<bool>() && r["err_amplitude"].is_number()) {
         a.push_back(r["alpha"].get<double>());
         e.push_back(r["err_amplitude"].get<double>());
       }
