@@ -94,7 +94,12 @@ def main() -> int:
     a = ap.parse_args()
     work = pathlib.Path(a.work)
     src, bld, out = work / "src", work / "build", work / "out"
-    mutants = json.loads((ROOT / "tests/mutation/mutants.json").read_text())
+    listing = ROOT / "tests/mutation/mutants.json"
+    if not listing.is_file():
+        print(f"claims_under_mutation: {listing} not found (tests/mutation, the mutation-testing "
+              f"folder, is not in this checkout)", file=sys.stderr)
+        return 2
+    mutants = json.loads(listing.read_text())
     mutants = mutants["mutants"] if isinstance(mutants, dict) else mutants
     if a.extra:
         mutants = mutants + EXTRA
