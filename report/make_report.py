@@ -173,9 +173,9 @@ def slug(s: str) -> str:
 
 def verdict_class(v) -> str:
     t = str(v).strip().lower().replace("_", " ").replace("-", " ") if v is not None else ""
-    if t in ("pass", "passed", "reproduced", "ok", "agree", "agrees", "yes", "true"):
+    if t in ("pass", "passed", "reproduced", "ok", "agree", "agrees", "yes", "true", "held"):
         return "v-ok"
-    if t in ("fail", "failed", "not reproduced", "disagree", "disagrees", "no", "false"):
+    if t in ("fail", "failed", "not reproduced", "disagree", "disagrees", "no", "false", "moved"):
         return "v-bad"
     if t.startswith("documented") or t in ("discrepancy", "partly reproduced", "partially reproduced"):
         return "v-doc"

@@ -98,13 +98,13 @@ bool Results::check(const std::string& name, double value, double expected, doub
 bool Results::check_at_most(const std::string& name, double value, double bound, Kind kind,
                             const std::string& note) {
   const bool ok = value <= bound;
-  return record(name, value, bound, "<=" + fmt(bound, 4), 0.0, ok ? "pass" : "fail", kind, note);
+  return record(name, value, bound, "<=" + fmt(bound, 4), nan, ok ? "pass" : "fail", kind, note);
 }
 
 bool Results::check_at_least(const std::string& name, double value, double bound, Kind kind,
                              const std::string& note) {
   const bool ok = value >= bound;
-  return record(name, value, bound, ">=" + fmt(bound, 4), 0.0, ok ? "pass" : "fail", kind, note);
+  return record(name, value, bound, ">=" + fmt(bound, 4), nan, ok ? "pass" : "fail", kind, note);
 }
 
 bool Results::check_true(const std::string& name, bool value, Kind kind, const std::string& note) {
