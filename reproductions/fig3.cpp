@@ -161,7 +161,11 @@ int reproduce_fig3(const ReproOptions& options) {
     for (const auto& r : table) pred.push_back(r[curves[c].name]["predicted"].get<double>());
     const double p = fit_order(dalphas, measured[c]), pp = fit_order(dalphas, pred);
     orders[curves[c].name] = {{"measured", p}, {"closed_form", pp}};
-    res.check("fig3_distance_rate_" + curves[c].name, p, pp, 0.01, Kind::quantitative,
+    // Each measured distance is the closed form times (1 + d_i), |d_i| <= 2e-3 (the check
+    // above); the least-squares slope over x_i = ln(alpha_i) then moves by at most
+    // 2e-3 sum|x_i - x_mean| / sum (x_i - x_mean)^2 = 2e-3 * 0.186 for alpha = 1 ... 1e6 (one
+    // point per decade): 4e-4 (measured 1e-5 ... 2.5e-5).
+    res.check("fig3_distance_rate_" + curves[c].name, p, pp, 4e-4, Kind::quantitative,
               "least-squares slope of log(distance) against log(alpha), measured against the "
               "slope of the closed form (ln(alpha)/alpha-like: between -1 and 0)");
     res.check_true("fig3_distance_rate_sublinear_" + curves[c].name, p > -1.0 && p < 0.0,
