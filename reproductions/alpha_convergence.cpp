@@ -27,6 +27,7 @@
 
 #include "alpha_points.hpp"
 #include "figures.hpp"
+#include "motion_law.hpp"
 #include "scene_runs.hpp"
 
 namespace coulomb2d::repro {
@@ -205,6 +206,9 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
   cases.push_back(paper_case(options, "fig8.toml", Class::stops_static_above));
   json scenes = json::array();
   for (const Case& c : cases) {
+    // The exact reference itself: the law read from its motion (xi_x != xi_y on the random
+    // scenes, so a damping bug shows).
+    check_motion_law(res, "alpha_convergence_" + c.name, c.exact);
     res.check_true("alpha_convergence_" + c.name + "_exact_steady",
                    c.exact.sol.ok() && c.exact.an.steady, Kind::quantitative,
                    "the exact reference (" + c.exact.sol.solver + ") finished steady: residual " +
@@ -308,6 +312,146 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
                " (" + std::to_string(converged) + "/" + std::to_string(total) + " converged)");
     }
   res.convergence()["fits"] = fits;
+
+  // ---- what the sweeps establish, per scene class. Per scene and weight, over the resolved
+  // points from alpha 1e2 on: `rises`, the steps where the error grows by more than 10 %; the
+  // last decade's ratio err(a_top) / err(a_top / 10) (a model converging like alpha^-0.3 or
+  // faster loses at least half of its error per decade, so a ratio >= 0.5 from 1e5 on is a
+  // plateau); the fitted slope with its standard error.
+  struct Shape {
+    int rises = 0, steps = 0;
+    double last_decade = NAN, a_top = NAN, slope = NAN, se = NAN;
+  };
+  std::map<std::string, Shape> shapes;
+  for (const Case& c : cases)
+    for (Model m : {Model::xia, Model::xia_isotropic}) {
+      const std::string key = c.name + "|" + std::string(to_string(m));
+      const Series1& s = series[key];
+      Shape sh;
+      std::vector<double> a, e;
+      for (std::size_t i = 0; i < s.alpha.size(); ++i)
+        if (s.alpha[i] >= 1e2) a.push_back(s.alpha[i]), e.push_back(s.err[i]);
+      for (std::size_t i = 1; i < a.size(); ++i) {
+        ++sh.steps;
+        if (e[i] > 1.1 * e[i - 1]) ++sh.rises;
+      }
+      if (a.size() >= 2 && std::abs(a.back() / a[a.size() - 2] - 10.0) < 1e-9) {
+        sh.a_top = a.back();
+        sh.last_decade = e.back() / e[e.size() - 2];
+      }
+      const RateFit f = fit_rate(a, e);
+      sh.slope = f.slope;
+      sh.se = f.stderr_slope;
+      shapes[key] = sh;
+    }
+  const std::string P = "alpha_convergence_";
+  auto key_of = [](const Case& c, Model m) { return c.name + "|" + std::string(to_string(m)); };
+  // Every claim rests also on its scenes' exact reference being right.
+  auto add_reference = [&](std::vector<std::string>& v, const Case& c) {
+    for (const char* k : {"_exact_steady", "_friction_law_sliding"}) v.push_back(P + c.name + k);
+  };
+  if (full) {
+    std::vector<std::string> c1, c2, c3{P + "static_above_isotropic_rises_somewhere"};
+    std::string c1_text, c2_text, c3_text;
+    int above_scenes = 0, above_rising = 0;
+    for (const Case& c : cases) {
+      if (c.cls == Class::no_stops) continue;
+      const Shape& x = shapes[key_of(c, Model::xia)];
+      const std::string n1 = P + c.name + "_xia_levels_off";
+      res.check_at_least(n1, x.a_top >= 1e5 ? x.last_decade : NAN, 0.5, Kind::claim,
+                         "per-component weight: error at alpha " + fmt(x.a_top) +
+                             " over the error "
+                             "a decade below, both resolved (a plateau: >= 0.5, and from 1e5 on)");
+      c1.push_back(n1);
+      add_reference(c1, c);
+      c1_text += (c1_text.empty() ? "" : "; ") + c.name + " " + fmt(x.last_decade, 2);
+      const Shape& i = shapes[key_of(c, Model::xia_isotropic)];
+      if (c.cls == Class::stops_equal) {
+        const std::string n2 = P + c.name + "_xia-isotropic_converges";
+        res.check_at_most(n2, i.slope + 2 * i.se, -1.0, Kind::claim,
+                          "isotropic weight: fitted slope " + fmt(i.slope, 3) + " +- " +
+                              fmt(i.se, 2) +
+                              " of the resolved points from alpha 1e2 on; slope "
+                              "+ 2 stderr at most -1");
+        c2.push_back(n2);
+        add_reference(c2, c);
+        c2_text +=
+            (c2_text.empty() ? "" : "; ") + c.name + " " + fmt(i.slope, 2) + " +- " + fmt(i.se, 1);
+      } else {
+        add_reference(c3, c);
+        ++above_scenes;
+        above_rising += i.rises > 0 ? 1 : 0;
+        c3_text += (c3_text.empty() ? "" : "; ") + c.name + ": slope " + fmt(i.slope, 2) +
+                   ", rises " + std::to_string(i.rises) + "/" + std::to_string(i.steps);
+      }
+    }
+    res.check_at_least(P + "static_above_isotropic_rises_somewhere",
+                       static_cast<double>(above_rising), 1.0, Kind::claim,
+                       "scenes with mu_s > mu_k (of " + std::to_string(above_scenes) +
+                           ") whose isotropic error grows by more than 10 % somewhere between "
+                           "resolved points from alpha 1e2 on");
+    res.claim(
+        {"(finding) Xia's per-component model converges to the exact motion as alpha grows",
+         "implied (Fig. 3: the friction curve approaches the set-valued law)",
+         "where the motion has stops the error levels off: the last decade's ratio " + c1_text,
+         "Where a velocity component passes zero its own weight sech(alpha v_i) is 1 however "
+         "large alpha is: that component feels static friction while the mass slides "
+         "(docs/physics.md §errata 6), a defect that does not shrink with alpha.",
+         c1, false});
+    res.claim(
+        {"The isotropic variant converges where the motion has stops and mu_s = mu_k",
+         "implied (Fig. 3)", "fitted slopes " + c2_text,
+         "With sech(alpha |v|) the static branch acts only while the speed is below ~1/alpha, "
+         "a window that shrinks with alpha.",
+         c2});
+    res.claim({"(finding) The isotropic variant converges where the motion has stops and "
+               "mu_s > mu_k",
+               "implied (Fig. 3)",
+               std::to_string(above_rising) + " of " + std::to_string(above_scenes) +
+                   " scenes have an error that grows somewhere: " + c3_text,
+               "With mu_s > mu_k the error falls slowly, and not at every step on every scene.", c3,
+               false});
+  } else {
+    // The default run stops at alpha 1e3: what it can establish.
+    std::vector<std::string> d2;
+    std::string d2_text;
+    for (const Case& c : cases) {
+      const Shape& i = shapes[key_of(c, Model::xia_isotropic)];
+      const std::string n = P + c.name + "_xia-isotropic_falls_every_step";
+      res.check(n, i.steps >= 2 ? static_cast<double>(i.rises) : std::nan(""), 0.0, 0.0,
+                Kind::claim,
+                "isotropic weight: steps between resolved points from alpha 1e2 on where the "
+                "error grows by more than 10 % (of " +
+                    std::to_string(i.steps) + ")");
+      d2.push_back(n);
+      add_reference(d2, c);
+      d2_text += (d2_text.empty() ? "" : "; ") + c.name + " slope " + fmt(i.slope, 2);
+    }
+    std::vector<std::string> d1{P + "paper_fig8_xia_grows_1e2_to_1e3"};
+    for (const Case& c : cases)
+      if (c.name == "paper_fig8") add_reference(d1, c);
+    const Series1& f8 = series["paper_fig8|xia"];
+    double e2 = NAN, e3 = NAN;
+    for (std::size_t i = 0; i < f8.alpha.size(); ++i) {
+      if (f8.alpha[i] == 1e2) e2 = f8.err[i];
+      if (f8.alpha[i] == 1e3) e3 = f8.err[i];
+    }
+    res.check_at_least(P + "paper_fig8_xia_grows_1e2_to_1e3", e3 / e2, 1.0, Kind::claim,
+                       "per-component weight on Fig. 8: error at alpha 1e3 (" + fmt(e3, 3) +
+                           ") over the error at 1e2 (" + fmt(e2, 3) + ")");
+    res.claim({"(finding) Xia's per-component model converges to the exact motion as alpha grows",
+               "implied (Fig. 3: the friction curve approaches the set-valued law)",
+               "on Fig. 8 its error grows from " + fmt(e2, 2) + " at alpha 1e2 to " + fmt(e3, 2) +
+                   " at 1e3",
+               "The per-component weight (docs/physics.md §errata 6). The full study (--full, to "
+               "alpha 1e7) shows where the error levels off.",
+               d1, false});
+    res.claim({"The isotropic variant's error falls from alpha 1e2 to 1e3 on every scene",
+               "implied (Fig. 3)", d2_text,
+               "The default run's range; the full study goes to 1e7 (with mu_s > mu_k it then "
+               "falls slowly and not at every step).",
+               d2});
+  }
 
   // ---- figure: error against alpha, one panel per class
   DataFile d(res.out() / "alpha_convergence.dat");
