@@ -104,11 +104,13 @@ def alpha_block(r: dict, label: str) -> str:
     lines = [f"Integrator-converged points only ({label}: alpha {g(alphas[0])} … {g(alphas[-1])}; "
              f"error = max(|Δmax|x||, |Δmax|y||) of the steady orbit against the exact event "
              f"solver; rate = fitted slope of log error against log alpha from alpha 1e2 on, "
-             f"± its standard error; ratio = error at the largest converged alpha / error at 1e3).",
+             f"± its standard error; last decade's ratio = error at the largest resolved alpha over the "
+             f"error a decade below (about 1: levelled off); steps where it grows = by more than "
+             f"10 % between resolved points from 1e2 on).",
              "",
-             "| scene class | weight | scenes | rate from 1e2 | error at 1e3 | ratio largest/1e3 "
-             "(largest alpha) | points converged |",
-             "|---|---|---|---|---|---|---|"]
+             "| scene class | weight | scenes | rate from 1e2 | error at 1e3 | last decade's "
+             "ratio (ending at alpha) | steps where it grows | points converged |",
+             "|---|---|---|---|---|---|---|---|"]
     for cls in CLASSES:
         for model, mname in MODELS:
             rows = [f for f in fits if f["class"] == cls and f["model"] == model]
@@ -116,13 +118,14 @@ def alpha_block(r: dict, label: str) -> str:
                 continue
             slopes = [f"{g(f['slope'], 2)} ± {g(f['slope_stderr'], 1)}" for f in rows]
             e3 = [f["err_at_1e3"] for f in rows if f.get("err_at_1e3") is not None]
-            ratios = [f"{g(f['ratio_largest_to_1e3'], 2)} ({g(f['largest_converged_alpha'], 1)})"
+            ratios = [f"{g(f.get('last_decade_ratio'), 2)} ({g(f.get('last_decade_top_alpha'), 1)})"
                       for f in rows]
+            rises = [f"{f.get('rises_over_10_percent', '—')}/{f.get('steps', '—')}" for f in rows]
             conv = sum(f["converged_points"] for f in rows)
             tot = sum(f["points"] for f in rows)
             e3s = f"{g(min(e3))} … {g(max(e3))}" if e3 else "—"
             lines.append(f"| {cls} | {mname} | {len(rows)} | {'; '.join(slopes)} | {e3s} | "
-                         f"{'; '.join(ratios)} | {conv}/{tot} |")
+                         f"{'; '.join(ratios)} | {'; '.join(rises)} | {conv}/{tot} |")
     claims = r.get("claims", [])
     if claims:
         lines.append("")

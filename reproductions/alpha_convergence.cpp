@@ -80,10 +80,25 @@ struct Case {
   Run exact;
 };
 
-// Periods for the transient exp(-xi_min t / 2) to fall below 1e-10: t > 46 / xi_min.
+// Periods for the transient exp(-xi_min t / 2) to fall below 1e-10: t > 46 / xi_min, at least 3.
+// With friction the approach to the steady orbit can be slower than the linear oscillator's
+// (Fig. 6: the periodic residual falls ~100x per period of 31.4, a rate of 0.15 against xi/2 =
+// 0.5): steady_run() doubles the run until the exact orbit is steady.
 double transient_periods(const Scene& s) {
   const double T = statistics_period(s).value_or(2 * pi);
   return std::max(3.0, std::ceil(46.0 / (std::min(s.system.xi_x, s.system.xi_y) * T)) + 1.0);
+}
+
+// The exact run of the scene, its run length doubled (up to 64 periods) until it is steady; the
+// scene's run.periods is set to that length (the Xia runs use it too).
+Run steady_run(Scene& s) {
+  s.run.periods = transient_periods(s);
+  Run e = run(s.title, s);
+  while (e.sol.ok() && !e.an.steady && s.run.periods < 64) {
+    s.run.periods = std::min(64.0, 2 * s.run.periods);
+    e = run(s.title, s);
+  }
+  return e;
 }
 
 Scene random_scene(Rng& g, Class cls) {
@@ -105,7 +120,6 @@ Scene random_scene(Rng& g, Class cls) {
   s.system.mu_s =
       cls == Class::stops_static_above ? s.system.mu_k * g.uniform(1.15, 1.5) : s.system.mu_k;
   s.run.model = Model::exact;
-  s.run.periods = transient_periods(s);
   return s;
 }
 
@@ -116,7 +130,7 @@ std::vector<Case> random_cases(Class cls, int n, std::uint64_t seed) {
   for (int tries = 0; tries < 400 && static_cast<int>(out.size()) < n; ++tries) {
     Scene s = random_scene(g, cls);
     s.title = std::string("random_") + class_key(cls) + "_" + std::to_string(out.size() + 1);
-    const Run e = run(s.title, s);
+    const Run e = steady_run(s);
     if (!e.sol.ok() || !e.an.steady) continue;
     const bool stops = e.an.stops_per_period > 0;
     if ((cls == Class::no_stops) == stops) continue;
@@ -130,8 +144,8 @@ Case paper_case(const ReproOptions& o, const std::string& file, Class cls) {
   Scene s = with_model(load_scene(o, file), Model::exact);
   const std::string name = "paper_" + file.substr(0, file.find('.'));
   s.title = name;
-  s.run.periods = transient_periods(s); // the steady orbit, not the figure's long run
-  return {name, cls, s, run(name, s)};
+  const Run e = steady_run(s); // the steady orbit, not the figure's long run
+  return {name, cls, s, e};
 }
 
 json scene_json(const Case& c) {
@@ -344,6 +358,14 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
       sh.se = f.stderr_slope;
       shapes[key] = sh;
     }
+  for (auto& f : fits) {
+    const Shape& sh = shapes[f["scene"].get<std::string>() + "|" + f["model"].get<std::string>()];
+    f["last_decade_ratio"] = std::isfinite(sh.last_decade) ? json(sh.last_decade) : json();
+    f["last_decade_top_alpha"] = std::isfinite(sh.a_top) ? json(sh.a_top) : json();
+    f["rises_over_10_percent"] = sh.rises;
+    f["steps"] = sh.steps;
+  }
+  res.convergence()["fits"] = fits;
   const std::string P = "alpha_convergence_";
   auto key_of = [](const Case& c, Model m) { return c.name + "|" + std::string(to_string(m)); };
   // Every claim rests also on its scenes' exact reference being right.
@@ -351,20 +373,20 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
     for (const char* k : {"_exact_steady", "_friction_law_sliding"}) v.push_back(P + c.name + k);
   };
   if (full) {
-    std::vector<std::string> c1, c2, c3{P + "static_above_isotropic_rises_somewhere"};
+    std::vector<std::string> c1{P + "xia_levels_off_with_stops"}, c2,
+        c3{P + "static_above_isotropic_rises_somewhere"};
+    int stop_scenes = 0, levelling = 0;
     std::string c1_text, c2_text, c3_text;
     int above_scenes = 0, above_rising = 0;
     for (const Case& c : cases) {
       if (c.cls == Class::no_stops) continue;
       const Shape& x = shapes[key_of(c, Model::xia)];
-      const std::string n1 = P + c.name + "_xia_levels_off";
-      res.check_at_least(n1, x.a_top >= 1e5 ? x.last_decade : NAN, 0.5, Kind::claim,
-                         "per-component weight: error at alpha " + fmt(x.a_top) +
-                             " over the error "
-                             "a decade below, both resolved (a plateau: >= 0.5, and from 1e5 on)");
-      c1.push_back(n1);
+      const bool flat = x.a_top >= 1e5 && x.last_decade >= 0.5;
+      stop_scenes += 1;
+      levelling += flat ? 1 : 0;
       add_reference(c1, c);
-      c1_text += (c1_text.empty() ? "" : "; ") + c.name + " " + fmt(x.last_decade, 2);
+      c1_text += (c1_text.empty() ? "" : "; ") + c.name + " " + fmt(x.last_decade, 2) + " (" +
+                 fmt(x.a_top) + (flat ? ", levels off)" : ")");
       const Shape& i = shapes[key_of(c, Model::xia_isotropic)];
       if (c.cls == Class::stops_equal) {
         const std::string n2 = P + c.name + "_xia-isotropic_converges";
@@ -385,6 +407,13 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
                    ", rises " + std::to_string(i.rises) + "/" + std::to_string(i.steps);
       }
     }
+    // A general statement ("it converges") is refuted by one scene where it does not.
+    res.check_at_least(P + "xia_levels_off_with_stops", static_cast<double>(levelling), 1.0,
+                       Kind::claim,
+                       "scenes with stops (of " + std::to_string(stop_scenes) +
+                           ") where the per-component error levels off: its last resolved decade "
+                           "(ending at alpha 1e5 or later) keeps at least half of the error (a "
+                           "convergence like alpha^-0.3 or faster would lose half)");
     res.check_at_least(P + "static_above_isotropic_rises_somewhere",
                        static_cast<double>(above_rising), 1.0, Kind::claim,
                        "scenes with mu_s > mu_k (of " + std::to_string(above_scenes) +
@@ -393,7 +422,8 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
     res.claim(
         {"(finding) Xia's per-component model converges to the exact motion as alpha grows",
          "implied (Fig. 3: the friction curve approaches the set-valued law)",
-         "where the motion has stops the error levels off: the last decade's ratio " + c1_text,
+         std::to_string(levelling) + " of " + std::to_string(stop_scenes) +
+             " scenes with stops level off; the last resolved decade's error ratio: " + c1_text,
          "Where a velocity component passes zero its own weight sech(alpha v_i) is 1 however "
          "large alpha is: that component feels static friction while the mass slides "
          "(docs/physics.md §errata 6), a defect that does not shrink with alpha.",
