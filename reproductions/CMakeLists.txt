@@ -8,11 +8,17 @@ file(GLOB repro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fig*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/alpha_convergence.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 list(REMOVE_ITEM repro_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
+# The independent reference (tests/independent/lib: a second implementation of the exact law,
+# only GSL): Figs. 6-8 check the exact solver's events, sticks and amplitudes against it
+# (common/independent_check.hpp). Added here, before tests/ and bench/, which then reuse it.
+if(NOT TARGET coulomb2d_independent)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/independent/lib ${PROJECT_BINARY_DIR}/independent-lib)
+endif()
 add_library(coulomb2d_repro STATIC ${repro_sources})
 target_include_directories(coulomb2d_repro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(coulomb2d_repro PUBLIC coulomb2d::solver coulomb2d::reference coulomb2d::sweep
                       nlohmann_json::nlohmann_json PRIVATE coulomb2d::orbits coulomb2d::outputs
-                      coulomb2d_warnings)
+                      coulomb2d::independent coulomb2d_warnings)
 target_compile_definitions(coulomb2d_repro PRIVATE
   COULOMB2D_REPRO_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 

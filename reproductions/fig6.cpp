@@ -7,6 +7,7 @@
 
 #include "coulomb2d/trajectory.hpp"
 #include "figures.hpp"
+#include "independent_check.hpp"
 #include "scene_runs.hpp"
 #include "stability.hpp"
 
@@ -91,6 +92,13 @@ int reproduce_fig6(const ReproOptions& options) {
             Kind::quantitative,
             "the reproduction's count of the stick intervals beginning in the last period "
             "against the analysis' stops_per_period (two counts of the same intervals)");
+  // Independent evidence for the count: the second implementation of the exact law
+  // (tests/independent) on the same scene, its events, sticks and amplitudes against the exact
+  // solver's to both sides' error estimates, and its own count of the stops.
+  const IndependentComparison ind = check_independent(res, "fig6", E);
+  res.check("fig6_independent_stops_per_cycle", ind.stops_in_window, 2.0, 0.0, Kind::claim,
+            "'there exist two stops per cycle': the independent reference's whole-mass stick "
+            "intervals beginning in the last period");
   res.note("exact orbit " + E.an.shape.orbit + ", ellipse residual " +
            fmt(E.an.shape.ellipse_residual, 4) + ", axis ratio " + fmt(E.an.shape.axis_ratio, 4));
   // Not an ellipse, shown two ways. (1) The orbit has corners at the stick points: the mass
@@ -125,15 +133,17 @@ int reproduce_fig6(const ReproOptions& options) {
        "circle) is an exact conic.",
        {"fig6_exact_corner_at_stick_points", "fig6_exact_ellipse_residual_far_above_threshold"},
        false});
-  res.claim({"Two stops per cycle",
-             "2",
-             "exact " + fmt(ce.whole) + ", Xia " + fmt(cx.whole) + ", isotropic " + fmt(ci.whole),
+  res.claim({"Two stops per cycle", "2",
+             "exact " + fmt(ce.whole) + " (independent reference " + fmt(ind.stops_in_window) +
+                 "), Xia " + fmt(cx.whole) + ", isotropic " + fmt(ci.whole),
              "Two stick intervals of positive length per forcing period, each a true stick: the "
              "mass at rest, the input force within mu_s, the breakaway when it reaches mu_s (all "
-             "read from the motion).",
-             {"fig6_exact_stops_per_cycle", "fig6_exact_stop_count_two_ways",
-              "fig6_exact_at_rest_in_sticks", "fig6_exact_sticks_within_mu_s",
-              "fig6_exact_breakaway_at_mu_s"}});
+             "read from the motion). The independent reference (a second implementation of the "
+             "exact law) finds the same stops at the same times.",
+             with_independent_checks(
+                 "fig6", {"fig6_exact_stops_per_cycle", "fig6_exact_stop_count_two_ways",
+                          "fig6_independent_stops_per_cycle", "fig6_exact_at_rest_in_sticks",
+                          "fig6_exact_sticks_within_mu_s", "fig6_exact_breakaway_at_mu_s"})});
 
   int straddle = 0;
   const json gaps = locus_gaps(E, straddle);

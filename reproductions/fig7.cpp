@@ -11,6 +11,7 @@
 #include <string>
 
 #include "figures.hpp"
+#include "independent_check.hpp"
 #include "scene_runs.hpp"
 #include "stability.hpp"
 
@@ -67,6 +68,20 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
             Kind::quantitative,
             "the reproduction's count of the stick intervals beginning in the common period "
             "against the analysis' stops_per_period (two counts of the same intervals)");
+  // Independent evidence for the counts: the second implementation of the exact law
+  // (tests/independent) on the same scene, its events, sticks and amplitudes against the exact
+  // solver's to both sides' error estimates, and reading C of its own stops.
+  const IndependentComparison ind = check_independent(res, p, S.exact);
+  const StopCounts ce = stop_counts(S.exact);
+  res.check(p + "_independent_stops_per_x_cycle_C", ind.stops_in_window / ce.x_cycles, px, 1e-12,
+            Kind::claim,
+            "reading C of the independent reference: its whole-mass stops beginning in the "
+            "common period (" +
+                fmt(ind.stops_in_window) + ") / x-cycles in it");
+  res.check(p + "_independent_stops_per_y_cycle_C", ind.stops_in_window / ce.y_cycles, py, 1e-12,
+            Kind::claim,
+            "reading C of the independent reference: its whole-mass stops per period / y-cycles "
+            "in it");
   // The other readings give other numbers; what they give is the program's own output, pinned.
   res.pin(p + "_exact_reading_A_whole_per_period", e.A, pinned_A, 0.0,
           "reading A (whole-mass stops per period) gives one number, not the paper's pair " +
@@ -95,11 +110,14 @@ void one_side(Results& res, const std::string& side, const std::string& file, do
              "number of forcing cycles of each axis in it (docs/physics.md §errata "
              "11), at every phase phi_y tried; they are not counts of distinct stops of each "
              "velocity component. Each counted stop is a true stick (at rest, |F_in| <= mu_s, "
-             "breakaway at mu_s, read from the motion).",
-             {p + "_exact_stops_per_x_cycle_C", p + "_exact_stops_per_y_cycle_C",
-              p + "_exact_stop_count_two_ways", p + "_exact_at_rest_in_sticks",
-              p + "_exact_sticks_within_mu_s", p + "_exact_breakaway_at_mu_s",
-              p + "_paper_pair_at_every_phase"}});
+             "breakaway at mu_s, read from the motion), and the independent reference (a second "
+             "implementation of the exact law) finds the same stops at the same times.",
+             with_independent_checks(
+                 p, {p + "_exact_stops_per_x_cycle_C", p + "_exact_stops_per_y_cycle_C",
+                     p + "_exact_stop_count_two_ways", p + "_independent_stops_per_x_cycle_C",
+                     p + "_independent_stops_per_y_cycle_C", p + "_exact_at_rest_in_sticks",
+                     p + "_exact_sticks_within_mu_s", p + "_exact_breakaway_at_mu_s",
+                     p + "_paper_pair_at_every_phase"})});
   res.readings()["fig7_" + side] = reading_comparison(S);
   scene_panels(res, S, "fig7_" + side,
                "Fig. 7 " + side + ": {/Symbol W}_x = 0.3, {/Symbol W}_y = " +

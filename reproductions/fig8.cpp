@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "figures.hpp"
+#include "independent_check.hpp"
 #include "scene_runs.hpp"
 #include "stability.hpp"
 
@@ -69,6 +70,14 @@ int reproduce_fig8(const ReproOptions& options) {
             Kind::quantitative,
             "the reproduction's count of the stick intervals beginning in the common period "
             "against the analysis' stops_per_period (two counts of the same intervals)");
+  // Independent evidence for the count: the second implementation of the exact law
+  // (tests/independent) on the same scene, its events, sticks and amplitudes against the exact
+  // solver's to both sides' error estimates, and its own count of the stops in the period.
+  const IndependentComparison ind = check_independent(res, "fig8", E);
+  res.check("fig8_independent_stops_per_period", ind.stops_in_window, ce.whole, 0.0,
+            Kind::quantitative,
+            "the independent reference's whole-mass stick intervals beginning in the common "
+            "period against the exact solver's count");
   // Not a claim of the paper (it gives no count for Fig. 8): the program's own count, pinned.
   res.pin("fig8_exact_stops_per_period", ce.whole, 8.0, 0.0,
           "whole-mass stops in the common period 20 pi (the paper gives no count): per x-cycle " +
@@ -143,6 +152,10 @@ int reproduce_fig8(const ReproOptions& options) {
                  Kind::claim,
                  "stops per period of the per-component model at alpha " + fmt(a_top) + ": " +
                      fmt(s_top) + ", exact " + fmt(ce.whole));
+  res.check_true("fig8_xia_stop_count_differs_from_independent",
+                 std::isfinite(s_top) && s_top != ind.stops_in_window, Kind::claim,
+                 "stops per period of the per-component model at alpha " + fmt(a_top) + ": " +
+                     fmt(s_top) + ", the independent reference " + fmt(ind.stops_in_window));
   res.check("fig8_xia_isotropic_stop_count", si_top, ce.whole, 0.0, Kind::claim,
             "stops per period of the isotropic variant at its largest converged alpha (" +
                 (ir.empty() ? std::string("none") : fmt(ir.back()["alpha"].get<double>())) +
@@ -154,18 +167,21 @@ int reproduce_fig8(const ReproOptions& options) {
   for (const auto& r : ir)
     is += (is.empty() ? "" : ", ") + fmt(r["err_amplitude"].get<double>(), 3) + " (" +
           fmt(r["alpha"].get<double>()) + ")";
-  res.claim({"(finding) Xia's model as printed converges to the Coulomb law on Fig. 8",
-             "implied (Fig. 3: the curve approaches the set-valued law as alpha grows)",
-             "integrator-converged amplitude errors of the per-component model: " + xs +
-                 "; stops " + fmt(s_top) + " instead of " + fmt(ce.whole) +
-                 ". Isotropic variant: " + is + ", stops " + fmt(si_top),
-             "Eqs. (25)-(26) weight each velocity component separately (docs/physics.md §errata "
-             "6); with mu_s > mu_k the component crossing zero feels static friction while the "
-             "mass slides, which lands the run on another stick-slip pattern (10 stops instead "
-             "of 8) at every alpha from 1e3 on.",
-             {"fig8_xia_converged_up_to", "fig8_xia_error_not_falling", "fig8_xia_wrong_stop_count",
-              "fig8_xia_isotropic_stop_count"},
-             false});
+  res.claim(
+      {"(finding) Xia's model as printed converges to the Coulomb law on Fig. 8",
+       "implied (Fig. 3: the curve approaches the set-valued law as alpha grows)",
+       "integrator-converged amplitude errors of the per-component model: " + xs + "; stops " +
+           fmt(s_top) + " instead of " + fmt(ce.whole) + " (independent reference " +
+           fmt(ind.stops_in_window) + ")" + ". Isotropic variant: " + is + ", stops " + fmt(si_top),
+       "Eqs. (25)-(26) weight each velocity component separately (docs/physics.md §errata "
+       "6); with mu_s > mu_k the component crossing zero feels static friction while the "
+       "mass slides, which lands the run on another stick-slip pattern (10 stops instead "
+       "of 8) at every alpha from 1e3 on.",
+       with_independent_checks(
+           "fig8", {"fig8_xia_converged_up_to", "fig8_xia_error_not_falling",
+                    "fig8_xia_wrong_stop_count", "fig8_xia_stop_count_differs_from_independent",
+                    "fig8_independent_stops_per_period", "fig8_xia_isotropic_stop_count"}),
+       false});
   return res.finish();
 }
 

@@ -19,8 +19,11 @@ function(coulomb2d_test_folder area)
                        PROPERTIES LABELS unit TIMEOUT 300)
 endfunction()
 
-# The independent reference (a library in independent/lib, its tests in independent/*.cpp).
-add_subdirectory(independent/lib)
+# The independent reference (a library in independent/lib, its tests in independent/*.cpp); the
+# reproductions may have added it already.
+if(NOT TARGET coulomb2d_independent)
+  add_subdirectory(independent/lib)
+endif()
 
 coulomb2d_test_folder(solver)
 coulomb2d_test_folder(scene)
