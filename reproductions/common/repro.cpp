@@ -212,24 +212,15 @@ int Results::finish() {
   const std::string command = valid_utf8("coulomb2d reproduce " + figure_ + " --out " +
                                              dest.string() + (options_.full ? " --full" : ""),
                                          &replaced);
-  json j = {{"figure", figure_},
-            {"title", title_},
-            {"caption", caption_},
-            {"summary_of_claim", summary_},
-            {"command", command},
-            {"full_study", options_.full},
-            {"scenes", scenes_},
-            {"assumptions", assumptions_},
-            {"checks", checks_},
-            {"claims", claims_},
-            {"regression_pins", pins_},
-            {"figures", figures_},
-            {"convergence", convergence_},
-            {"readings", readings_},
-            {"timing_seconds", secs},
-            {"passed", passed_},
-            {"failed", failed_},
-            {"claims_failed", claims_failed_},
+  json j = {{"figure", figure_},           {"title", title_},
+            {"caption", caption_},         {"summary_of_claim", summary_},
+            {"command", command},          {"full_study", options_.full},
+            {"scenes", scenes_},           {"assumptions", assumptions_},
+            {"checks", checks_},           {"claims", claims_},
+            {"regression_pins", pins_},    {"figures", figures_},
+            {"convergence", convergence_}, {"readings", readings_},
+            {"timing_seconds", secs},      {"passed", passed_},
+            {"failed", failed_},           {"claims_failed", claims_failed_},
             {"pins_moved", pins_moved_}};
   for (auto& [k, v] : extra_.items()) j[k] = v;
   if (replaced) j["replaced_invalid_utf8"] = json::array({"command"});
@@ -526,7 +517,7 @@ json alpha_sweep(Results& res, const Scene& base, const Run& exact, Model model,
 }
 
 json step_sweep(const Scene& base, const Run& ref, Method method, const std::string& param,
-                const std::vector<double>& values) {
+                const std::vector<double>& values, Progress* progress) {
   json rows = json::array();
   for (double v : values) {
     Scene s = base;
@@ -551,6 +542,10 @@ json step_sweep(const Scene& base, const Run& ref, Method method, const std::str
                 {"err_max_abs_x", num(std::abs(r.an.max_abs_x - ref.an.max_abs_x))},
                 {"err_max_abs_y", num(std::abs(r.an.max_abs_y - ref.an.max_abs_y))}});
     rows.push_back(std::move(row));
+    if (progress)
+      progress->step(std::string(to_string(method)) + " " + param + " " + fmt(v, 3) + ": " +
+                     std::string(to_string(r.sol.status)) + ", final-state error " + fmt(err, 3) +
+                     ", " + fmt(r.seconds, 3) + " s");
   }
   return rows;
 }
@@ -683,24 +678,31 @@ void convergence_study(Results& res, const std::string& fig, const Scene& scene,
   const Run rx = run("xia reference", ref_x);
   const std::vector<double> dts = full ? std::vector<double>{4e-3, 2e-3, 1e-3, 5e-4, 2.5e-4}
                                        : std::vector<double>{2e-3, 1e-3, 5e-4};
-  c["dt_rk4"] = step_sweep(xs, rx, Method::rk4, "dt", dts);
   const std::vector<double> rtols = full ? std::vector<double>{1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9}
                                          : std::vector<double>{1e-5, 1e-6, 1e-7};
-  c["rtol_dopri5"] = step_sweep(xs, rx, Method::dopri5, "rtol", rtols);
 
   Scene es_ = with_model(scene, Model::exact);
   es_.run.periods = periods;
   const Run re = run("exact reference", es_);
   const std::vector<double> mdts = full ? std::vector<double>{1e-2, 5e-3, 2.5e-3, 1.25e-3, 6.25e-4}
                                         : std::vector<double>{1e-2, 5e-3, 2.5e-3};
-  c["dt_moreau"] = step_sweep(es_, re, Method::moreau, "dt", mdts);
   // The event solver at loose rtol (1e-5, 1e-7) took millions of steps on Figs. 6-8 (reported
   // to the solver's author): the default sweep stays at rtol <= 1e-9; every sweep run has a
   // step budget, so a pathological point becomes a NaN, not a hang.
   const std::vector<double> ertols = full ? std::vector<double>{1e-6, 1e-8, 1e-9, 1e-10, 1e-11}
                                           : std::vector<double>{1e-9, 1e-10, 1e-11};
-  if (re.sol.solver.find("analytic") == std::string::npos)
-    c["rtol_event"] = step_sweep(es_, re, Method::event, "rtol", ertols);
+  const bool event = re.sol.solver.find("analytic") == std::string::npos;
+  // The full study's step sweeps take minutes: each run is a step of its progress.
+  std::optional<Progress> progress;
+  if (full)
+    progress.emplace("step sweeps", static_cast<int>(dts.size() + rtols.size() + mdts.size() +
+                                                     (event ? ertols.size() : 0)));
+  Progress* pp = progress ? &*progress : nullptr;
+  c["dt_rk4"] = step_sweep(xs, rx, Method::rk4, "dt", dts, pp);
+  c["rtol_dopri5"] = step_sweep(xs, rx, Method::dopri5, "rtol", rtols, pp);
+  c["dt_moreau"] = step_sweep(es_, re, Method::moreau, "dt", mdts, pp);
+  if (event)
+    c["rtol_event"] = step_sweep(es_, re, Method::event, "rtol", ertols, pp);
   else
     c["rtol_event"] = json::array(); // the 1-D analytic solver has no tolerance
   c["reference_solvers"] = {{"xia", rx.sol.solver + " rtol 1e-12"}, {"exact", re.sol.solver}};

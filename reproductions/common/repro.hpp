@@ -210,8 +210,9 @@ json alpha_sweep(Results&, const Scene& base, const Run& exact, Model model,
                  const std::vector<double>& alphas, double periods);
 /// Fixed-step or adaptive sweep: error of the final state and of max|x|, max|y| against `ref`
 /// (the same model solved tightly). `param` is "dt" or "rtol".
+/// With `progress`, each run is one of its steps (the --full studies print them).
 json step_sweep(const Scene& base, const Run& ref, Method method, const std::string& param,
-                const std::vector<double>& values);
+                const std::vector<double>& values, Progress* progress = nullptr);
 /// Plots the alpha sweep and the step sweeps log-log into <stem>.png/svg; returns the figure list.
 json convergence_figures(Results&, const std::string& stem, const json& convergence);
 /// Runs the standard study for a figure: the alpha sweep (Xia and its isotropic variant against
