@@ -45,7 +45,7 @@ foreach(fig fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries alpha_conv
     endif()
   endforeach()
 endforeach()
-# The benchmark smoke run writes BUILD/bench/ (issue 6); the stress grid BUILD/stress/ (issue 8).
+# The benchmark smoke run writes BUILD/bench/; the stress grid BUILD/stress/.
 foreach(dir bench tests/stress)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     get_property(_dir_tests DIRECTORY ${PROJECT_SOURCE_DIR}/${dir} PROPERTY TESTS)

@@ -368,7 +368,7 @@ class Report:
         names = [f["_name"] for f in self.figures]
 
         def order(f):
-            # a full study (folder <figure>-full, issue 5's --full) right after its figure
+            # a full study (folder <figure>-full, --full) right after its figure
             n = f["_name"]
             base = n[:-5] if n.endswith("-full") else n
             if base in FIGURE_ORDER:

@@ -1,4 +1,4 @@
-# The figure reproductions (issue 5): one executable per paper figure, each checking itself.
+# The figure reproductions: one executable per paper figure, each checking itself.
 # The figures live in the library coulomb2d_repro (also linked by `coulomb2d reproduce`); each
 # executable is common/main.cpp compiled with its figure's name.
 file(GLOB repro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fig*.cpp

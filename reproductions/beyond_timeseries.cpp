@@ -1,4 +1,4 @@
-// Beyond the paper (issue 9): both axes driven by a band-limited random signal shipped as CSV
+// Beyond the paper: both axes driven by a band-limited random signal shipped as CSV
 // (scripts/make_timeseries.py, fixed seed), the exact model against Xia's. The paper claims its
 // method takes "sinusoidal excitations with different frequencies ... or even time series"; here
 // every solver takes the series through the same forcing interface, and the result is checked

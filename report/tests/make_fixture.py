@@ -153,7 +153,7 @@ def main(root: Path):
         "figure": "fig3",
         "checks": [{"name": "distance_to_set_valued_law", "value": 0.0031415926535897933, "verdict": "pass"}],
     })
-    # ---- the full study of fig3 (issue 5: BUILD/reproductions/<figure>-full)
+    # ---- the full study of fig3 (BUILD/reproductions/<figure>-full)
     write_json(rep / "fig3-full" / "results.json", {
         "figure": "fig3", "title": "Friction curves", "full_study": True,
         "checks": [{"name": "distance_to_set_valued_law", "value": 0.00031415926535897936, "verdict": "pass"}],

@@ -1,5 +1,5 @@
 #pragma once
-// The shared machinery of the figure reproductions (issue 5): options, the check recorder that
+// The shared machinery of the figure reproductions: options, the check recorder that
 // prints `name value tolerance verdict` lines and writes results.json, scene loading, runs with
 // their analysis, the friction locus, gnuplot figures and the convergence helpers.
 #include <chrono>

@@ -46,7 +46,7 @@ double orbit_corner(const Run&, double frac);
 /// What the reading choices change for this scene (orbit, stops, stick fraction, amplitudes).
 json reading_comparison(const SceneRuns&);
 
-/// The invariants of every run (issue 8): energy balance per recorded period (all models; 1e-9
+/// The invariants of every run: energy balance per recorded period (all models; 1e-9
 /// for the exact one), and the exact friction law (|F_mu| <= mu_s, = mu_k sliding, no stick
 /// while |F_in| > mu_s). Called by check_runs_finished.
 void check_invariants(Results&, const std::string& prefix, const SceneRuns&);
