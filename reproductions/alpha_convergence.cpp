@@ -11,10 +11,11 @@
 // rosenbrock4 cross-checked, until the answer stops changing; an unconverged point, or one whose
 // error is below 1e-8 of the orbit size, is reported and left out of the fits). The model's error
 // is max(|max|x| - exact|, |max|y| - exact|) against the exact event solver's steady orbit (rtol
-// 1e-12). Per scene: the fitted rate err ~ alpha^p over the converged points from alpha 1e2 on,
-// with its standard error, and the ratio of the error at the largest converged alpha to the error
-// at alpha 1e3 (a model converging at any rate alpha^-0.3 or faster loses at least half of it over
-// three decades).
+// 1e-12), itself checked against the independent reference of tests/independent (events, sticks,
+// amplitudes within both sides' error estimates: independent_check.hpp). Per scene: the fitted rate
+// err ~ alpha^p over the converged points from alpha 1e2 on, with its standard error, and the ratio
+// of the error at the largest converged alpha to the error at alpha 1e3 (a model converging at any
+// rate alpha^-0.3 or faster loses at least half of it over three decades).
 //
 // Default (label reproduction): one random scene per class and Fig. 8, alpha 1e2, 3e2, 1e3.
 // --full (label slow): the paper's scenes and three random scenes per class, alpha 1e1 ... 1e7.
@@ -27,6 +28,7 @@
 
 #include "alpha_points.hpp"
 #include "figures.hpp"
+#include "independent_check.hpp"
 #include "motion_law.hpp"
 #include "scene_runs.hpp"
 
@@ -223,6 +225,9 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
     // The exact reference itself: the law read from its motion (xi_x != xi_y on the random
     // scenes, so a damping bug shows).
     check_motion_law(res, "alpha_convergence_" + c.name, c.exact);
+    // and its events, sticks and amplitudes (the errors below are measured against them) against
+    // the independent reference of tests/independent
+    check_independent(res, "alpha_convergence_" + c.name, c.exact);
     res.check_true("alpha_convergence_" + c.name + "_exact_steady",
                    c.exact.sol.ok() && c.exact.an.steady, Kind::quantitative,
                    "the exact reference (" + c.exact.sol.solver + ") finished steady: residual " +
@@ -371,6 +376,7 @@ int reproduce_alpha_convergence(const ReproOptions& options) {
   // Every claim rests also on its scenes' exact reference being right.
   auto add_reference = [&](std::vector<std::string>& v, const Case& c) {
     for (const char* k : {"_exact_steady", "_friction_law_sliding"}) v.push_back(P + c.name + k);
+    for (auto& n : independent_check_names(P + c.name)) v.push_back(std::move(n));
   };
   if (full) {
     std::vector<std::string> c1{P + "xia_levels_off_with_stops"}, c2,
