@@ -141,13 +141,12 @@ int reproduce_map_denhartog(const ReproOptions& options) {
       "fraction and max |x|.");
   const BoundaryChecks c = compare(m, xi);
   res.extra()["map_xi_0.5"] = m.summary;
-  bool ok = true;
-  ok &= res.check_at_most("map_denhartog_nonstop_boundary_vs_closed_form", c.nonstop_max, 1e-8,
-                          Kind::quantitative,
-                          "max over " + std::to_string(c.nonstop_points) +
-                              " refined non-stop/stop boundary points of the distance (in the "
-                              "edge's parameter) to Den Hartog's boundary (reference boundary); "
-                              "brackets are 1e-9 of the axis span");
+  res.check_at_most("map_denhartog_nonstop_boundary_vs_closed_form", c.nonstop_max, 1e-8,
+                    Kind::quantitative,
+                    "max over " + std::to_string(c.nonstop_points) +
+                        " refined non-stop/stop boundary points of the distance (in the "
+                        "edge's parameter) to Den Hartog's boundary (reference boundary); "
+                        "brackets are 1e-9 of the axis span");
   std::size_t columns = 0; // Omega columns that hold both regimes
   const std::size_t n1 = m.sweep.axes[1].values.size();
   for (std::size_t i = 0; i * n1 < m.map.regimes.size(); ++i) {
@@ -158,51 +157,53 @@ int reproduce_map_denhartog(const ReproOptions& options) {
     }
     columns += zero && stops;
   }
-  ok &= res.check_at_least("map_denhartog_nonstop_boundary_points",
-                           static_cast<double>(c.nonstop_points), static_cast<double>(columns),
-                           Kind::quantitative,
-                           "refined non-stop boundary points: at least one per Omega column "
-                           "holding both regimes (" +
-                               std::to_string(columns) + ")");
-  ok &= res.check_at_most("map_denhartog_rest_boundary_vs_closed_form", c.rest_max, 1e-8,
-                          Kind::quantitative,
-                          "max over " + std::to_string(c.rest_points) +
-                              " refined rest boundary points of |mu/beta - 1| (the mass at "
-                              "rest at the origin breaks away iff beta > mu_s)");
-  ok &=
-      res.check("map_denhartog_unresolved_boundary_points", static_cast<double>(c.unresolved), 0.0,
-                0.0, Kind::quantitative, "boundary edges whose bisection stopped at a failed run");
-  ok &= res.check("map_denhartog_grid_vs_existence", static_cast<double>(c.grid_mismatches), 0.0,
-                  0.0, Kind::quantitative,
-                  "grid points where 'non-stop' on the map disagrees with Den Hartog's existence "
-                  "test (reference den_hartog(...).exists), of " +
-                      std::to_string(m.map.grid.size()));
+  res.check_at_least("map_denhartog_nonstop_boundary_points", static_cast<double>(c.nonstop_points),
+                     static_cast<double>(columns), Kind::quantitative,
+                     "refined non-stop boundary points: at least one per Omega column "
+                     "holding both regimes (" +
+                         std::to_string(columns) + ")");
+  res.check_at_most("map_denhartog_rest_boundary_vs_closed_form", c.rest_max, 1e-8,
+                    Kind::quantitative,
+                    "max over " + std::to_string(c.rest_points) +
+                        " refined rest boundary points of |mu/beta - 1| (the mass at "
+                        "rest at the origin breaks away iff beta > mu_s)");
+  res.check("map_denhartog_unresolved_boundary_points", static_cast<double>(c.unresolved), 0.0, 0.0,
+            Kind::quantitative, "boundary edges whose bisection stopped at a failed run");
+  res.check("map_denhartog_grid_vs_existence", static_cast<double>(c.grid_mismatches), 0.0, 0.0,
+            Kind::quantitative,
+            "grid points where 'non-stop' on the map disagrees with Den Hartog's existence "
+            "test (reference den_hartog(...).exists), of " +
+                std::to_string(m.map.grid.size()));
+  std::vector<std::string> checks{
+      "map_denhartog_nonstop_boundary_vs_closed_form", "map_denhartog_nonstop_boundary_points",
+      "map_denhartog_rest_boundary_vs_closed_form", "map_denhartog_unresolved_boundary_points",
+      "map_denhartog_grid_vs_existence"};
   // The two values quoted in the issue, at the grid columns Omega = 0.7 and 1.
   for (double Om : {0.7, 1.0}) {
     const std::string name = "map_denhartog_boundary_Omega_" + fmt(Om);
+    checks.push_back(name);
     double found = NAN;
     for (const sweep::BoundaryPoint& p : m.map.boundary)
       if (p.axis == 1 && std::abs(p.fixed - Om) < 1e-9 && p.regime_lo == 0 && p.regime_hi > 0)
         found = p.mid();
     const double quoted = Om == 0.7 ? 0.4142 : 0.5367;
-    ok &= res.check(name, found, quoted, 5e-5, Kind::quantitative,
-                    "the refined boundary at Omega = " + fmt(Om) + " against the quoted " +
-                        fmt(quoted) + " (4 digits: tolerance half a unit of the last)");
+    res.check(name, found, quoted, 5e-5, Kind::quantitative,
+              "the refined boundary at Omega = " + fmt(Om) + " against the quoted " + fmt(quoted) +
+                  " (4 digits: tolerance half a unit of the last)");
   }
   const std::string counts = regime_counts(m.map);
-  res.claim("Den Hartog's non-stop boundary is where the motion from rest starts to stop",
-            "Den Hartog (1931), reference boundary: 0.4142 at Omega 0.7, 0.5367 at Omega 1",
-            "refined boundary within " + fmt(c.nonstop_max, 3) + " of the closed form at " +
-                std::to_string(c.nonstop_points) + " points; rest boundary within " +
-                fmt(c.rest_max, 3) + " of mu/beta = 1; grid: " + counts,
-            ok ? "reproduced" : "not reproduced",
-            "The verdict is the conjunction of the checks above. Above the boundary the motion "
-            "has " +
-                std::string(c.max_regime <= 2 ? "exactly two stops per period up to mu/beta = 1 "
-                                                "(no motion with more stops appears at xi = 0.5 "
-                                                "on this grid)"
-                                              : "two or more stops per period") +
-                "; at mu/beta >= 1 the mass never leaves rest.");
+  res.claim({"Den Hartog's non-stop boundary is where the motion from rest starts to stop",
+             "Den Hartog (1931), reference boundary: 0.4142 at Omega 0.7, 0.5367 at Omega 1",
+             "refined boundary within " + fmt(c.nonstop_max, 3) + " of the closed form at " +
+                 std::to_string(c.nonstop_points) + " points; rest boundary within " +
+                 fmt(c.rest_max, 3) + " of mu/beta = 1; grid: " + counts,
+             "Above the boundary the motion has " +
+                 std::string(c.max_regime <= 2 ? "exactly two stops per period up to mu/beta = 1 "
+                                                 "(no motion with more stops appears at xi = 0.5 "
+                                                 "on this grid)"
+                                               : "two or more stops per period") +
+                 "; at mu/beta >= 1 the mass never leaves rest.",
+             checks});
 
   // --- xi = 0.05: light damping, more stops at low frequency ---
   const double l0 = 0.05, l1 = 1.0;
@@ -215,28 +216,30 @@ int reproduce_map_denhartog(const ReproOptions& options) {
               "twice per period.");
   const BoundaryChecks cl = compare(light, 0.05);
   res.extra()["map_xi_0.05"] = light.summary;
-  bool ok_light = true;
-  ok_light &= res.check_at_most("map_denhartog_light_nonstop_boundary_vs_closed_form",
-                                cl.nonstop_max, 1e-8, Kind::quantitative,
-                                "xi = 0.05: max over " + std::to_string(cl.nonstop_points) +
-                                    " refined non-stop boundary points");
-  ok_light &= res.check_at_most("map_denhartog_light_rest_boundary_vs_closed_form", cl.rest_max,
-                                1e-8, Kind::quantitative,
-                                "xi = 0.05: max over " + std::to_string(cl.rest_points) +
-                                    " refined rest boundary points of |mu/beta - 1|");
-  ok_light &= res.check("map_denhartog_light_grid_vs_existence",
-                        static_cast<double>(cl.grid_mismatches), 0.0, 0.0, Kind::quantitative,
-                        "xi = 0.05: grid points contradicting Den Hartog's existence test");
-  const bool more = res.check_at_least(
+  res.check_at_most("map_denhartog_light_nonstop_boundary_vs_closed_form", cl.nonstop_max, 1e-8,
+                    Kind::quantitative,
+                    "xi = 0.05: max over " + std::to_string(cl.nonstop_points) +
+                        " refined non-stop boundary points");
+  res.check_at_most("map_denhartog_light_rest_boundary_vs_closed_form", cl.rest_max, 1e-8,
+                    Kind::quantitative,
+                    "xi = 0.05: max over " + std::to_string(cl.rest_points) +
+                        " refined rest boundary points of |mu/beta - 1|");
+  res.check("map_denhartog_light_grid_vs_existence", static_cast<double>(cl.grid_mismatches), 0.0,
+            0.0, Kind::quantitative,
+            "xi = 0.05: grid points contradicting Den Hartog's existence test");
+  res.check_at_least(
       "map_denhartog_light_more_stops", cl.max_regime, 4.0, Kind::claim,
       "xi = 0.05: the most stops per period on the grid (Den Hartog: motions with several stops "
       "per half cycle at low frequency and light damping)");
-  res.claim("At light damping and low frequency the motion stops more than twice per period",
-            "Den Hartog (1931)",
-            "xi = 0.05: up to " + std::to_string(cl.max_regime) +
-                " stops per period; grid: " + regime_counts(light.map),
-            ok_light && more ? "reproduced" : "not reproduced",
-            "The verdict is the conjunction of the xi = 0.05 checks.");
+  res.claim({"At light damping and low frequency the motion stops more than twice per period",
+             "Den Hartog (1931)",
+             "xi = 0.05: up to " + std::to_string(cl.max_regime) +
+                 " stops per period; grid: " + regime_counts(light.map),
+             "At xi = 0.05 the grid holds motions with four and more stops per period, and its "
+             "boundaries meet the closed forms.",
+             {"map_denhartog_light_nonstop_boundary_vs_closed_form",
+              "map_denhartog_light_rest_boundary_vs_closed_form",
+              "map_denhartog_light_grid_vs_existence", "map_denhartog_light_more_stops"}});
   return res.finish();
 }
 

@@ -90,7 +90,7 @@ int reproduce_map_elliptic(const ReproOptions& options) {
   for (const sweep::BoundaryPoint& p : m.map.boundary)
     if (p.axis == 1 && p.fixed == 0.0 && p.regime_lo == 0 && p.regime_hi > 0)
       collinear = std::abs(p.mid() - std::sqrt(2.0) * r_dh);
-  bool ok = res.check_at_most(
+  res.check_at_most(
       "map_elliptic_collinear_edge_vs_1d", collinear, 1e-8, Kind::quantitative,
       "dphi = 0: the refined non-stop boundary against sqrt 2 times Den Hartog's boundary at "
       "(Omega 0.7, xi 0.5) = " +
@@ -114,17 +114,15 @@ int reproduce_map_elliptic(const ReproOptions& options) {
     radius = std::max(radius, std::abs(A - c.radius) / c.radius);
     ++circles;
   }
-  ok &=
-      res.check_at_most("map_elliptic_rotating_edge_vs_circle", rotating, 1e-8, Kind::quantitative,
-                        "dphi = pi/2: the refined non-stop/rest boundary against mu/beta = 1 "
-                        "(the circle exists iff beta > mu_k, the mass starts iff beta > mu_s)");
-  ok &= res.check_at_most("map_elliptic_rotating_edge_circle_radius", radius, 1e-8,
-                          Kind::quantitative,
-                          "dphi = pi/2: max |x| of the " + std::to_string(circles) +
-                              " moving grid points against the circle's closed-form radius "
-                              "(reference rotating_circle), relative");
-  ok &= res.check_at_least("map_elliptic_rotating_edge_points", static_cast<double>(circles), 1.0,
-                           Kind::quantitative, "moving grid points on the dphi = pi/2 edge");
+  res.check_at_most("map_elliptic_rotating_edge_vs_circle", rotating, 1e-8, Kind::quantitative,
+                    "dphi = pi/2: the refined non-stop/rest boundary against mu/beta = 1 "
+                    "(the circle exists iff beta > mu_k, the mass starts iff beta > mu_s)");
+  res.check_at_most("map_elliptic_rotating_edge_circle_radius", radius, 1e-8, Kind::quantitative,
+                    "dphi = pi/2: max |x| of the " + std::to_string(circles) +
+                        " moving grid points against the circle's closed-form radius "
+                        "(reference rotating_circle), relative");
+  res.check_at_least("map_elliptic_rotating_edge_points", static_cast<double>(circles), 1.0,
+                     Kind::quantitative, "moving grid points on the dphi = pi/2 edge");
 
   // The rest boundary everywhere.
   double rest_max = 0.0;
@@ -140,19 +138,18 @@ int reproduce_map_elliptic(const ReproOptions& options) {
                                     : std::abs(p.mid() - std::acos(p.fixed * p.fixed - 1));
     rest_max = std::max(rest_max, dist);
   }
-  ok &= res.check_at_most("map_elliptic_rest_boundary_vs_closed_form", rest_max, 1e-8,
-                          Kind::quantitative,
-                          "max over " + std::to_string(rest.size()) +
-                              " rest boundary points (the resolved ones) of the distance to "
-                              "mu/beta = sqrt(1 + cos dphi) (in the edge's parameter)");
-  ok &= res.check("map_elliptic_unresolved_boundary_points", static_cast<double>(unresolved), 0.0,
-                  0.0, Kind::quantitative,
-                  "boundary edges whose bisection stopped at a failed run (of " +
-                      std::to_string(m.map.boundary.size()) + ")" +
-                      (unresolved ? "; first: " + first_why : std::string()));
-  ok &= res.check_at_least("map_elliptic_rest_boundary_points", static_cast<double>(rest.size()),
-                           static_cast<double>(m.sweep.axes[0].values.size()), Kind::quantitative,
-                           "rest boundary points: one per dphi column at least");
+  res.check_at_most("map_elliptic_rest_boundary_vs_closed_form", rest_max, 1e-8, Kind::quantitative,
+                    "max over " + std::to_string(rest.size()) +
+                        " rest boundary points (the resolved ones) of the distance to "
+                        "mu/beta = sqrt(1 + cos dphi) (in the edge's parameter)");
+  res.check("map_elliptic_unresolved_boundary_points", static_cast<double>(unresolved), 0.0, 0.0,
+            Kind::quantitative,
+            "boundary edges whose bisection stopped at a failed run (of " +
+                std::to_string(m.map.boundary.size()) + ")" +
+                (unresolved ? "; first: " + first_why : std::string()));
+  res.check_at_least("map_elliptic_rest_boundary_points", static_cast<double>(rest.size()),
+                     static_cast<double>(m.sweep.axes[0].values.size()), Kind::quantitative,
+                     "rest boundary points: one per dphi column at least");
 
   // What the map shows, from its data: the stop band between the non-stop and the rest regions.
   std::ostringstream shows;
@@ -170,16 +167,19 @@ int reproduce_map_elliptic(const ReproOptions& options) {
           << fmt(low_rest, 3) << ";";
   }
   res.note(shows.str());
-  res.claim("Elliptic forcing joins the 1-D regime map to the rotating-force circle",
-            "beyond the paper (its Figs. 4 and 5 are the two edges)",
-            "collinear edge within " + fmt(collinear, 3) +
-                " of sqrt 2 r_DH, rotating edge within " + fmt(rotating, 3) +
-                " of 1, rest boundary within " + fmt(rest_max, 3) + " of sqrt(1 + cos dphi); " +
-                shows.str(),
-            ok ? "reproduced" : "not reproduced",
-            "The verdict is the conjunction of the checks. Between the edges the non-stop region "
-            "grows from mu/beta = sqrt 2 r_DH to 1 and the band of motions with stops between it "
-            "and the rest region narrows to nothing at the rotating force.");
+  res.claim({"Elliptic forcing joins the 1-D regime map to the rotating-force circle",
+             "beyond the paper (its Figs. 4 and 5 are the two edges)",
+             "collinear edge within " + fmt(collinear, 3) +
+                 " of sqrt 2 r_DH, rotating edge within " + fmt(rotating, 3) +
+                 " of 1, rest boundary within " + fmt(rest_max, 3) + " of sqrt(1 + cos dphi); " +
+                 shows.str(),
+             "Between the edges the non-stop region grows from mu/beta = sqrt 2 r_DH to 1 and the "
+             "band of motions with stops between it and the rest region narrows to nothing at the "
+             "rotating force.",
+             {"map_elliptic_collinear_edge_vs_1d", "map_elliptic_rotating_edge_vs_circle",
+              "map_elliptic_rotating_edge_circle_radius", "map_elliptic_rotating_edge_points",
+              "map_elliptic_rest_boundary_vs_closed_form",
+              "map_elliptic_unresolved_boundary_points", "map_elliptic_rest_boundary_points"}});
   return res.finish();
 }
 
