@@ -74,10 +74,13 @@ def run_all(bld: pathlib.Path, out: pathlib.Path) -> dict:
         o = out / f
         if o.exists():
             shutil.rmtree(o)
-        subprocess.run([str(bld / "bin" / f), "--out", str(o)], capture_output=True, timeout=1800)
+        o.parent.mkdir(parents=True, exist_ok=True)  # --out refuses a missing parent folder
+        r = subprocess.run([str(bld / "bin" / f), "--out", str(o)], capture_output=True,
+                           text=True, timeout=1800)
         p = o / "results.json"
         if not p.is_file():
-            res[f] = {"crashed": True, "claims": [], "checks": []}
+            res[f] = {"crashed": True, "claims": [], "checks": [],
+                      "why": (r.stderr or r.stdout)[-400:]}
             continue
         j = json.loads(p.read_text())
         res[f] = {"claims": [c["claim"] for c in j.get("claims", []) if c.get("verdict") == "fail"],
@@ -111,6 +114,12 @@ def main() -> int:
         print("the unmutated tree does not build", file=sys.stderr)
         return 2
     base = run_all(bld, out / "baseline")
+    broken = {f: r.get("why", "") for f, r in base.items() if r.get("crashed")}
+    if broken:
+        # without a baseline every mutant would look caught
+        for f, why in broken.items():
+            print(f"baseline: {f} wrote no results.json: {why}", file=sys.stderr)
+        return 2
     base_claims = {(f, c) for f, r in base.items() for c in r["claims"]}
     if base_claims:
         print(f"baseline: claims failing without a mutant: {sorted(base_claims)}", file=sys.stderr)
