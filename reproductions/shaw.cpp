@@ -582,37 +582,39 @@ int reproduce_shaw(const ReproOptions& options) {
          "(a subcritical flip) and the turning positions of the stable unsymmetric orbit that a "
          "march reaches beyond Omega* (one stick per period). Right: the unstable symmetric "
          "orbit and that stable unsymmetric one at Omega* + 0.02.");
-  // verdicts from the checks named in each explanation
+  // the verdicts are computed from the checks each claim names
   const bool unstable_ok = loses && flip_ok && mu_G_ok;
-  res.claim("Symmetric motions with two stops per period can be unstable", "Shaw (1986)",
-            unstable_ok ? "the half-period multiplier passes -1 at Omega* = " + fmt(Omega_star, 8) +
-                              " (xi 0.1, mu_k 0.3, mu_s 0.6); unstable beyond, up to where the "
-                              "symmetric two-stop orbit ceases to exist (stick fraction -> 0)"
-                        : "no flip found in the scan",
-            unstable_ok ? "reproduced" : "not reproduced",
-            "Checks shaw_symmetric_orbit_loses_stability, shaw_flip_mu_G, "
-            "shaw_mu_G_against_the_closed_form_map: mu_G from the variational (saltation) "
-            "monodromy, against the closed-form map. With mu_s 0.45 the flip is at Omega " +
-                (std::isfinite(Omega_star_2) ? fmt(Omega_star_2, 8) : std::string("(none found)")) +
-                ", also shortly before the symmetric orbit ceases to exist.");
+  res.claim(
+      {"Symmetric motions with two stops per period can be unstable",
+       "Shaw (1986)",
+       unstable_ok ? "the half-period multiplier passes -1 at Omega* = " + fmt(Omega_star, 8) +
+                         " (xi 0.1, mu_k 0.3, mu_s 0.6); unstable beyond, up to where the "
+                         "symmetric two-stop orbit ceases to exist (stick fraction -> 0)"
+                   : "no flip found in the scan",
+       "mu_G from the variational (saltation) monodromy, against the closed-form map. With "
+       "mu_s 0.45 the flip is at Omega " +
+           (std::isfinite(Omega_star_2) ? fmt(Omega_star_2, 8) : std::string("(none found)")) +
+           ", also shortly before the symmetric orbit ceases to exist.",
+       {"shaw_symmetric_orbit_loses_stability", "shaw_flip_mu_G",
+        "shaw_mu_G_against_the_closed_form_map"}});
   const bool born_ok = pair_ok && sqrt_ok;
   res.claim(
-      "Pairs of unsymmetric motions are born at the bifurcation points", "Shaw (1986)",
-      born_ok ? "a pair of unsymmetric two-stop orbits (mirror images) is born at Omega*, "
-                "splitting like sqrt(Omega* - Omega) on the side where the symmetric orbit "
-                "is stable: the flip is subcritical and the pair is unstable (saddles). It "
-                "ends at Omega " +
-                    fmt(Omega_border, 8) +
-                    " where one of its stops no longer sticks. Beyond Omega* the motion "
-                    "jumps to a distant stable unsymmetric orbit with one stick per period" +
-                    (far_ok ? "" : " (not confirmed: see shaw_beyond_the_flip_stable_unsymmetric)")
-              : "not found",
-      born_ok ? "reproduced" : "not reproduced",
-      "Checks shaw_pair_found, shaw_pair_multiplier_against_the_closed_form, "
-      "shaw_pair_both_stops_stick, shaw_pair_not_symmetric, shaw_pair_mirror_is_a_fixed_point, "
-      "shaw_pair_unstable, shaw_pair_split_square_root. At these parameters the pair born at "
-      "the flip is unstable; whether Shaw's parameters give a supercritical flip is not "
-      "tested here.");
+      {"Pairs of unsymmetric motions are born at the bifurcation points",
+       "Shaw (1986)",
+       born_ok ? "a pair of unsymmetric two-stop orbits (mirror images) is born at Omega*, "
+                 "splitting like sqrt(Omega* - Omega) on the side where the symmetric orbit "
+                 "is stable: the flip is subcritical and the pair is unstable (saddles). It "
+                 "ends at Omega " +
+                     fmt(Omega_border, 8) +
+                     " where one of its stops no longer sticks. Beyond Omega* the motion "
+                     "jumps to a distant stable unsymmetric orbit with one stick per period" +
+                     (far_ok ? "" : " (not confirmed: see shaw_beyond_the_flip_stable_unsymmetric)")
+               : "not found",
+       "At these parameters the pair born at the flip is unstable; whether Shaw's parameters "
+       "give a supercritical flip is not tested here.",
+       {"shaw_pair_found", "shaw_pair_multiplier_against_the_closed_form",
+        "shaw_pair_both_stops_stick", "shaw_pair_not_symmetric",
+        "shaw_pair_mirror_is_a_fixed_point", "shaw_pair_unstable", "shaw_pair_split_square_root"}});
   return res.finish();
 }
 
