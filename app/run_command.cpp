@@ -147,8 +147,7 @@ int run(const RunArgs& a) {
   // the whole trajectory streams to trajectory.csv as it is computed. A run past the limits of
   // run_budget.hpp is refused before anything is made (docs/run.md).
   SolveOptions options;
-  const double T = statistics_period(scene).value_or(run_duration(scene));
-  options.record_from = std::max(0.0, run_duration(scene) - 2.0 * T);
+  options.record_from = summary_record_from(scene);
   if (const auto why =
           check_run_budget(scene, {options.record_from, a.out.has_value(), a.sample_dt}))
     return bad(a.scene + ": " + *why);

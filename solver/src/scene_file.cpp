@@ -985,9 +985,9 @@ Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name,
   return s;
 }
 
-Scene read_scene(const std::filesystem::path& file, const SceneOverrides& overrides) {
+std::string read_scene_text(const std::filesystem::path& file) {
   const std::string name = file.string();
-  const auto fail = [&](const std::string& why) -> Scene {
+  const auto fail = [&](const std::string& why) -> std::string {
     throw SceneError(name, "(file)",
                      (name.empty() ? std::string("<scene>") : printable(name, 4096)) +
                          ": (file): cannot read the scene file: " + why,
@@ -1006,7 +1006,11 @@ Scene read_scene(const std::filesystem::path& file, const SceneOverrides& overri
                   " KiB; a scene file is a few hundred bytes of TOML");
   }
   if (in.bad()) return fail(std::strerror(errno));
-  return parse_scene(text, file, overrides);
+  return text;
+}
+
+Scene read_scene(const std::filesystem::path& file, const SceneOverrides& overrides) {
+  return parse_scene(read_scene_text(file), file, overrides);
 }
 
 void validate_scene(const Scene& scene) {

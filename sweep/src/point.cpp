@@ -3,7 +3,6 @@
 
 #include <toml++/toml.h>
 
-#include <algorithm>
 #include <exception>
 #include <sstream>
 
@@ -32,8 +31,7 @@ PointResult run_point(const Scene& scene) {
     // As `coulomb2d run` without --out: only the last two periods are recorded (the analysis
     // needs one and the periodic residual the one before).
     SolveOptions options;
-    const double T = statistics_period(scene).value_or(run_duration(scene));
-    options.record_from = std::max(0.0, run_duration(scene) - 2.0 * T);
+    options.record_from = summary_record_from(scene);
     const Solution sol = solve(scene, options);
     r.status = std::string(to_string(sol.status));
     r.message = sol.message;

@@ -40,7 +40,12 @@ struct SceneOverride {
 using SceneOverrides = std::vector<SceneOverride>;
 
 /// Reads a scene file, applies the overrides, validates. Throws SceneError on any bad input.
+/// The same as parse_scene(read_scene_text(file), file, overrides).
 Scene read_scene(const std::filesystem::path& file, const SceneOverrides& overrides = {});
+/// The text of a scene file, read as read_scene reads it (throws its SceneError, key "(file)",
+/// for a file that cannot be read or is larger than scene_max_file_bytes). For a caller that
+/// keeps the text to apply other overrides later (the Python module's Scene.with_overrides).
+std::string read_scene_text(const std::filesystem::path& file);
 /// The same from TOML text; `name` stands for the file in messages and resolves relative paths.
 Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name,
                   const SceneOverrides& overrides = {});
