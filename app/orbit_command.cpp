@@ -3,11 +3,13 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
 
 #include "commands.hpp"
+#include "coulomb2d/orbits/orbit_input.hpp"
 #include "coulomb2d/orbits/orbit_json.hpp"
 #include "coulomb2d/orbits/periodic_orbit.hpp"
 #include "coulomb2d/scene_file.hpp"
@@ -20,8 +22,9 @@ struct OrbitArgs {
   std::string scene;
   std::string model, method;
   std::optional<double> rtol, alpha;
-  int multiple = 1;
+  long long multiple = 1;
   bool json = false;
+  std::map<std::string, std::string> given; // the numbers as typed, by name, for messages
 };
 
 int bad(const std::string& what) {
@@ -38,53 +41,23 @@ std::string complex_text(std::complex<double> m) {
 }
 
 int run_orbit(const OrbitArgs& a) {
-  Scene scene;
+  // The flags as scene overrides, read once; the orbit's own rules (orbit_input.hpp), shared
+  // with the Python module's coulomb2d.orbit().
+  orbits::OrbitArguments args;
+  if (!a.model.empty()) args.model = a.model;
+  if (!a.method.empty()) args.method = a.method;
+  args.alpha = a.alpha;
+  args.rtol = a.rtol;
+  args.multiple = a.multiple;
+  args.typed = a.given;
+  orbits::OrbitInput in;
   try {
-    scene = read_scene(a.scene);
+    in = orbits::orbit_input([&](const SceneOverrides& o) { return read_scene(a.scene, o); }, args);
   } catch (const SceneError& e) {
     return bad(e.what());
   }
-  if (!a.model.empty()) {
-    if (a.model == "moreau")
-      return bad("--model moreau: the orbit's period map runs the exact law itself; allowed: xia, "
-                 "xia-isotropic, exact (and --method for the marching run)");
-    const auto m = parse_model(a.model);
-    if (!m) return bad("--model " + a.model + ": allowed: xia, xia-isotropic, exact");
-    if (*m != scene.run.model) scene.run.method = Method::automatic;
-    scene.run.model = *m;
-  }
-  if (!a.method.empty()) {
-    const auto m = parse_method(a.method);
-    if (!m)
-      return bad("--method " + a.method +
-                 ": allowed: auto, dopri5, rk4, rosenbrock4, event, moreau (the marching run)");
-    scene.run.method = *m;
-  }
-  if (a.rtol && !(std::isfinite(*a.rtol) && *a.rtol > 0.0 && *a.rtol <= 1e-3))
-    return bad(a.scene + ": --rtol " + std::to_string(*a.rtol) +
-               ": must be a finite number > 0 and <= 1e-3");
-  if (a.alpha) scene.run.alpha = *a.alpha;
-  if (a.multiple < 1 || a.multiple > 1000)
-    return bad(a.scene + ": --multiple " + std::to_string(a.multiple) +
-               ": must be an integer 1 ... 1000");
-  if (a.rtol) scene.run.rtol = *a.rtol;
-  try {
-    validate_scene(scene); // the overrides obey the scene rules too
-  } catch (const SceneError& e) {
-    return bad(std::string(e.what()) + " (after the command-line overrides)");
-  }
-  for (const auto& [axis, f] : {std::pair{"x", &scene.forcing.x}, {"y", &scene.forcing.y}})
-    if (!f->harmonic_only())
-      return bad(a.scene + ": forcing." + axis +
-                 ".series: orbit needs harmonic forcing (a sum of harmonics with a common period)");
-  if (!statistics_period(scene))
-    return bad(a.scene + ": run.period: the forcing frequencies have no common period; orbit "
-                         "needs one (give run.period if the forcing has one)");
-
-  orbits::OrbitOptions o;
-  o.multiple = a.multiple;
-  o.rtol = a.rtol;
-  const orbits::PeriodicOrbit orb = orbits::periodic_orbit(scene, o);
+  const Scene& scene = in.scene;
+  const orbits::PeriodicOrbit orb = orbits::periodic_orbit(scene, in.options);
   if (a.json) {
     std::cout << orbits::orbit_json(scene, orb).dump() << '\n';
   } else {
@@ -127,15 +100,21 @@ void add_orbit_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--method", a->method,
                   "Override run.method (the marching run that starts Newton): auto | dopri5 | "
                   "rk4 | rosenbrock4 | event | moreau");
-  cmd->add_option("--rtol", a->rtol,
-                  "The orbit integrator's tolerance (default: the scene's run.rtol or the "
-                  "model's default)");
-  cmd->add_option("--alpha", a->alpha, "Override run.alpha (Xia's sech parameter, > 0)");
+  CLI::Option* rtol =
+      cmd->add_option("--rtol", a->rtol,
+                      "The orbit integrator's tolerance (default: the scene's run.rtol or the "
+                      "model's default)");
+  CLI::Option* alpha =
+      cmd->add_option("--alpha", a->alpha, "Override run.alpha (Xia's sech parameter, > 0)");
   cmd->add_option("--multiple", a->multiple, "k: the orbit's period is k statistics periods");
   cmd->add_flag("--json", a->json, "Print exactly one JSON object on stdout");
   cmd->footer("Exit codes: 0 converged, 1 not converged (or the flow failed; the status says "
               "which), 2 bad input.");
-  cmd->callback([a, &exit_code] { exit_code = run_orbit(*a); });
+  cmd->callback([a, rtol, alpha, &exit_code] {
+    for (const auto& [name, opt] : {std::pair{"rtol", rtol}, {"alpha", alpha}})
+      if (opt->count() > 0 && !opt->results().empty()) a->given[name] = opt->results().front();
+    exit_code = run_orbit(*a);
+  });
 }
 
 } // namespace coulomb2d::app
