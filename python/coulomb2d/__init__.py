@@ -12,8 +12,14 @@ Scenes come from a TOML file (load), or from a dict or keyword arguments (scene)
 rendered as TOML text and read by the same C++ reader, so the rules and the messages are those
 of a scene file (docs/scene-files.md). Bad input raises SceneError (a ValueError) with .key,
 .file and .allowed. See docs/library.md, "Use it from Python".
+
+    orb = coulomb2d.orbit("reproductions/scenes/fig6.toml", model="exact")
+    orb["multipliers"]                   # complex numpy array, as `coulomb2d orbit --json`
+    rows = coulomb2d.sweep("examples/sweeps/fig6_omega.toml", threads=2)   # list of dicts
+    cols = coulomb2d.columns(rows)       # the same as numpy columns
 """
 
+import json
 import math
 import numbers
 import os
@@ -23,11 +29,12 @@ import numpy as np
 
 from . import _core
 from . import reference
-from ._core import Scene, SceneError
+from ._core import Scene, SceneError, Sweep
 
 __version__ = _core.__version__
 __all__ = ["Scene", "SceneError", "Solution", "load", "scene", "to_toml", "run", "solve",
-           "reference", "__version__"]
+           "orbit", "OrbitNotConverged", "Sweep", "load_sweep", "sweep_from", "sweep",
+           "sweep_lines", "columns", "regime_map", "reference", "__version__"]
 
 
 def load(path):
@@ -44,7 +51,7 @@ def scene(mapping=None, /, *, name="<dict>", **keys):
 
     The keys (top-level ones as keyword arguments override those of the dict) are rendered as
     TOML (to_toml) and read by the C++ reader; `name` stands for the file in messages and
-    relative series paths are resolved from its folder.
+    relative series paths are resolved from its folder. Scene.toml_text is the text read.
     """
     doc = dict(mapping or {})
     doc.update(keys)
@@ -66,7 +73,9 @@ def run(scene, **overrides):
     """The summary of `coulomb2d run SCENE --json` as a dict, to the last bit: the same
     recorded range (the last two statistics periods), the same numbers, None where the JSON has
     null. `scene`: a Scene, a path or a dict. Overrides as the command's flags: model ("xia",
-    "xia-isotropic", "exact", "moreau"), method, alpha, dt, rtol, atol, periods, duration.
+    "xia-isotropic", "exact", "moreau"), method, alpha, dt, rtol, atol, periods, duration; put
+    into the scene's TOML and read again by the scene reader, as the command does (a message
+    names the keyword: "fig6.toml: alpha = -3 (run.alpha): must be ...").
     The GIL is released while it runs."""
     s = _as_scene(scene)
     if overrides:
@@ -87,6 +96,203 @@ def solve(scene, *, record_from=0.0, **overrides):
     if not (math.isfinite(record_from) and record_from >= 0.0):
         raise ValueError(f"record_from = {record_from!r}: must be a finite number >= 0")
     return Solution(_core._solve(s, record_from))
+
+
+class OrbitNotConverged(RuntimeError):
+    """orbit() found no periodic orbit: Newton stopped above the residual tolerance (status
+    "not_converged") or the flow failed ("failed"). str(e) says which and why; e.result is the
+    whole result (the fields of `coulomb2d orbit --json`, with converged False) for diagnosis,
+    never an orbit."""
+
+    def __init__(self, result):
+        self.result = result
+        self.status = result["status"]
+        super().__init__(f"no periodic orbit ({self.status}): {result['message']} "
+                         f"(residual {result['residual']!r}, tolerance "
+                         f"{result['residual_tolerance']!r}, "
+                         f"{result['newton_iterations']} Newton iterations)")
+
+
+def _real_array(v, shape):
+    return np.array([math.nan if x is None else x for x in np.ravel(np.array(v, dtype=object))],
+                    dtype=np.float64).reshape(shape)
+
+
+def _complex_array(ms):
+    nan = math.nan
+    return np.array([complex(nan if m["re"] is None else m["re"], nan if m["im"] is None else m["im"])
+                     for m in ms], dtype=np.complex128)
+
+
+def orbit(scene, *, model=None, method=None, alpha=None, rtol=None, multiple=1, check=True,
+          max_iterations=None, initial_guess=None):
+    """The periodic orbit of the scene and its stability: the fields of
+    `coulomb2d orbit SCENE --json` (docs/orbits.md) as a dict, the same numbers to the last bit,
+    with numpy arrays for
+        multipliers        complex128 (n,): the Floquet multipliers by decreasing modulus
+                           (the JSON's [{re, im, abs}]; abs is np.abs(multipliers))
+        fixed_point        float64 (4,): x, y, x', y' at t0 = window_start
+        section_state      float64 (4,)
+        monodromy          float64 (4, 4) (not for a line orbit)
+        line               a line orbit's direction (2,), inline_block (2, 2),
+                           inline_multipliers (complex), transverse[i]["block"] (2, 2)
+    and one key more than the JSON: trajectory, the orbit over one period from t0 (the scene's
+    own solver) as arrays t, x, y, vx, vy, mode.
+
+    The arguments are the command's flags (model: "xia", "xia-isotropic", "exact"; method: the
+    marching run that starts Newton; alpha; rtol <= 1e-3; multiple k: the period is k T), read
+    by the same function as the command's, so the rules and messages are the same but for the
+    name (`rtol` for `--rtol`): bad input raises SceneError with the key. Beyond the command:
+    max_iterations (Newton's, default 40) and initial_guess (x, y, x', y' at t = 0: Newton starts
+    there instead of after a 3-period marching run).
+
+    An orbit that is not found (the command's exit code 1) raises OrbitNotConverged, whose
+    .result holds the numbers; with check=False the result is returned and its "converged" is
+    False. The GIL is released while it runs."""
+    s = _as_scene(scene)
+    if initial_guess is not None:
+        initial_guess = [float(v) for v in initial_guess]
+        if len(initial_guess) != 4:
+            raise ValueError(f"initial_guess: must be 4 numbers (x, y, x', y'), "
+                             f"not {len(initial_guess)}")
+    j = _core._orbit(s, model=model, method=method, alpha=alpha, rtol=rtol,
+                     multiple=_integer(multiple, "multiple"),
+                     max_iterations=(None if max_iterations is None
+                                     else _integer(max_iterations, "max_iterations")),
+                     initial_guess=initial_guess)
+    j["multipliers"] = _complex_array(j["multipliers"])
+    for k in ("fixed_point", "section_state"):
+        j[k] = _real_array(j[k], (4,))
+    if "monodromy" in j:
+        j["monodromy"] = _real_array(j["monodromy"], (4, 4))
+    if "line" in j:
+        line = j["line"]
+        line["direction"] = _real_array(line["direction"], (2,))
+        line["inline_block"] = _real_array(line["inline_block"], (2, 2))
+        line["inline_multipliers"] = _complex_array(line["inline_multipliers"])
+        for p in line["transverse"]:
+            p["block"] = _real_array(p["block"], (2, 2))
+    if check and not j["converged"]:
+        raise OrbitNotConverged(j)
+    return j
+
+
+def _integer(v, name):
+    if isinstance(v, bool) or not isinstance(v, numbers.Integral):
+        raise TypeError(f"{name} = {v!r}: must be an integer")
+    return int(v)
+
+
+# --- sweeps (docs/sweeps.md) ---------------------------------------------------------------------
+
+def load_sweep(path):
+    """A sweep file read by the reader of `coulomb2d sweep` (scene = "..." relative to it)."""
+    return Sweep._read(os.fsencode(path))
+
+
+def sweep_from(mapping, /, *, name="<dict>"):
+    """A sweep from a dict with the keys of a sweep file (docs/sweeps.md), rendered as TOML
+    (to_toml; axes as a list of dicts) and read by the same reader:
+
+        coulomb2d.sweep_from({"scene": "reproductions/scenes/fig6.toml",
+                              "axis": [{"keys": ["forcing.x.Omega", "forcing.y.Omega"],
+                                        "from": 0.1, "to": 0.5, "count": 5}]})
+
+    A relative `scene` path is resolved from the folder of `name` (the current folder for the
+    default); an inline scene is a dict under "scene"."""
+    if not isinstance(mapping, Mapping):
+        raise TypeError(f"a sweep dict is a mapping, not {type(mapping).__name__}")
+    return Sweep._parse(to_toml(mapping), os.fsencode(name))
+
+
+def _as_sweep(s):
+    if isinstance(s, Sweep):
+        return s
+    if isinstance(s, (str, bytes, os.PathLike)):
+        return load_sweep(s)
+    if isinstance(s, Mapping):
+        return sweep_from(s)
+    raise TypeError(f"a sweep is a coulomb2d.Sweep, a path of a sweep file or a dict, "
+                    f"not {type(s).__name__}")
+
+
+def _threads(threads):
+    return None if threads is None else _integer(threads, "threads")
+
+
+def sweep(sweep, threads=None):
+    """Every point of the sweep (a Sweep, a sweep file's path or a dict): a list of dicts in
+    grid order (index 0, 1, ...), each the JSON line that `coulomb2d sweep` writes for the point
+    (json.loads of the same text: the same numbers to the last bit): index, i0 ..., the axis
+    keys, status, message and the summary fields (None where a point has none). Points that
+    fail are rows with their status and message. Computed on `threads` threads (None: all cores)
+    without the GIL; the rows do not depend on the thread count. columns(rows) gives numpy
+    columns."""
+    s = _as_sweep(sweep)
+    return [json.loads(j) for _, j in _core._sweep_rows(s, _threads(threads))]
+
+
+def sweep_lines(sweep, threads=None):
+    """(csv, jsonl): the texts of the two files `coulomb2d sweep` writes (STEM.csv with its
+    header, STEM.jsonl), byte for byte."""
+    s = _as_sweep(sweep)
+    lines = _core._sweep_rows(s, _threads(threads))
+    return (s.csv_header + "\n" + "".join(c + "\n" for c, _ in lines),
+            "".join(j + "\n" for _, j in lines))
+
+
+def columns(rows):
+    """The rows of sweep() (or of regime_map()["rows"]) as a dict of numpy columns in the order
+    of the rows' keys: int64 for index and the positions i0, i1, ...; str for status and message
+    (and any other text); bool for a column of booleans (float64 1/0 with NaN when some row has
+    None); float64 for every other column, NaN where a row has None (a failed point). The row
+    dicts hold what json.loads reads (a number written without a fraction, such as 0, is an
+    int); in the columns every number is a float64, which holds them exactly."""
+    if not rows:
+        return {}
+    out = {}
+    for k in rows[0]:
+        values = [r[k] for r in rows]
+        present = [v for v in values if v is not None]
+        if k == "index" or (k[:1] == "i" and k[1:].isdigit()):
+            out[k] = np.array(values, dtype=np.int64)
+        elif present and all(isinstance(v, str) for v in present):
+            out[k] = np.array(["" if v is None else v for v in values], dtype=str)
+        elif present and all(isinstance(v, bool) for v in present) and len(present) == len(values):
+            out[k] = np.array(values, dtype=bool)
+        else:
+            out[k] = np.array([math.nan if v is None else float(v) for v in values],
+                              dtype=np.float64)
+    return out
+
+
+def regime_map(sweep, threads=None):
+    """The regime map of `coulomb2d map` (docs/sweeps.md, "Regime maps") over the two axes of
+    the sweep, with its [map] settings (refine, fields), computed without the GIL:
+        axes            the sweep's axes (keys, values, scale)
+        rows            the grid's rows in grid order, as sweep() gives them (grid.jsonl)
+        regimes         int array (len(axis 0), len(axis 1)): -3 not steady, -2 failed, -1 rest,
+                        n >= 0 stops per period
+        regime_names    {regime: name} of the regimes that occur
+        boundary        the refined boundary points (the fields of boundary.csv)
+        refinement_runs, refine, fields
+    A sweep without exactly two axes raises ValueError."""
+    s = _as_sweep(sweep)
+    m = _core._regime_map(s, _threads(threads))
+    axes = s.axes
+    regimes = np.array(m["regimes"], dtype=np.int64)
+    if len(axes) == 2:
+        regimes = regimes.reshape(len(axes[0]["values"]), len(axes[1]["values"]))
+    return {
+        "axes": axes,
+        "rows": [json.loads(j) for _, j in m["rows"]],
+        "regimes": regimes,
+        "regime_names": {int(r): _core._regime_name(int(r)) for r in sorted(set(m["regimes"]))},
+        "boundary": m["boundary"],
+        "refinement_runs": m["refinement_runs"],
+        "refine": m["refine"],
+        "fields": m["fields"],
+    }
 
 
 class Solution:

@@ -1,12 +1,12 @@
 #pragma once
-// Shared pieces of the bindings: C++ strings and JSON to Python objects, the scene overrides.
+// Shared pieces of the bindings: C++ strings and JSON to Python objects, the scenes.
 #include <pybind11/pybind11.h>
 
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
-#include "coulomb2d/scene.hpp"
+#include "coulomb2d/scene_file.hpp"
 
 namespace coulomb2d::python {
 
@@ -21,17 +21,25 @@ py::str file_name(const std::string& s);
 /// json.loads(j.dump()) reads it: a non-finite number is None, as dump() writes it as null.
 py::object to_python(const nlohmann::json& j);
 
-/// The overrides of `coulomb2d run` (--model, --method, --alpha, ...), None for "not given".
-struct Overrides {
-  std::optional<std::string> model, method;
-  std::optional<double> alpha, dt, rtol, atol, periods, duration;
+/// A scene as the module holds it: the validated Scene and what it was read from (the TOML text,
+/// the name that stands for the file, the overrides applied), so that more overrides go through
+/// the scene reader again (scene_file.hpp, SceneOverride), as the command's flags do: one set of
+/// rules for flags and keywords, validated once.
+struct SceneDoc {
+  Scene scene;
+  std::string text;
+  std::string name;
+  SceneOverrides overrides;
+  /// parse_scene(text, name, overrides + more). Throws SceneError.
+  Scene read(const SceneOverrides& more = {}) const;
+  /// A copy with `more` overrides applied after these (a later value of a key wins).
+  SceneDoc with(const SceneOverrides& more) const;
 };
-/// The scene with the overrides applied as `coulomb2d run` applies its flags
-/// (app/run_command.cpp), then validated by validate_scene (throws SceneError).
-Scene with_overrides(const Scene&, const Overrides&);
 
 void bind_scene(py::module_& m);
 void bind_solve(py::module_& m);
 void bind_reference(py::module_& m);
+void bind_orbit(py::module_& m);
+void bind_sweep(py::module_& m);
 
 } // namespace coulomb2d::python

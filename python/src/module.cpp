@@ -1,5 +1,6 @@
 // The extension module coulomb2d._core (the package python/coulomb2d/ wraps it): SceneError,
-// the string and JSON conversions, and the parts bound in scene.cpp, solve.cpp, reference.cpp.
+// the string and JSON conversions, and the parts bound in scene.cpp, solve.cpp, orbit.cpp,
+// sweep.cpp and reference.cpp.
 #include <Python.h>
 
 #include "convert.hpp"
@@ -82,6 +83,8 @@ PYBIND11_MODULE(_core, m) {
 
   bind_scene(m);
   bind_solve(m);
+  bind_orbit(m);
+  bind_sweep(m);
   py::module_ ref = m.def_submodule("_reference", "The closed forms of coulomb2d::reference");
   bind_reference(ref);
 }

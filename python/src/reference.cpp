@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <complex>
 #include <stdexcept>
 
 #include "convert.hpp"
@@ -138,6 +139,42 @@ void bind_reference(py::module_& m) {
       py::kw_only(), py::arg("beta"), py::arg("Omega"), py::arg("xi"), py::arg("mu_k"),
       py::arg("mu_s") = py::none(),
       "The exact circular orbit under beta (cos Omega t, sin Omega t): radius and lag");
+
+  m.def(
+      "circle_floquet",
+      [](double beta, double Omega, double xi, double mu_k) {
+        parameters(beta, Omega, xi, mu_k, std::nullopt);
+        const ref::CircleFloquet f = ref::circle_floquet(beta, Omega, xi, mu_k);
+        py::dict r;
+        r["exists"] = f.exists;
+        r["radius"] = f.radius;
+        r["k"] = f.k;
+        r["exponents"] = py::array_t<std::complex<double>>(4, f.exponents.data());
+        r["multipliers"] = py::array_t<std::complex<double>>(4, f.multipliers.data());
+        r["log_determinant"] = f.log_determinant;
+        return r;
+      },
+      py::kw_only(), py::arg("beta"), py::arg("Omega"), py::arg("xi"), py::arg("mu_k"),
+      "The Floquet multipliers exp(l_i T) of the exact circle under a rotating force, from the "
+      "rotating frame's quartic (by decreasing modulus), and log det M = -(2 xi + k) T");
+
+  m.def(
+      "den_hartog_floquet",
+      [](double beta, double Omega, double xi, double mu_k, std::optional<double> mu_s) {
+        const ref::DenHartogFloquet f =
+            ref::den_hartog_floquet(parameters(beta, Omega, xi, mu_k, mu_s));
+        py::dict r;
+        r["exists"] = f.exists;
+        r["determinant"] = f.determinant;
+        r["saltation"] = f.saltation;
+        r["half_period"] = py::array_t<std::complex<double>>(2, f.half_period.data());
+        r["multipliers"] = py::array_t<std::complex<double>>(2, f.multipliers.data());
+        return r;
+      },
+      py::kw_only(), py::arg("beta"), py::arg("Omega"), py::arg("xi"), py::arg("mu_k"),
+      py::arg("mu_s") = py::none(),
+      "The in-line multipliers of Den Hartog's non-stop orbit, det = e^(-xi T) ((F_t - mu_k)/(F_t "
+      "+ mu_k))^2");
 
   m.def(
       "two_stop",

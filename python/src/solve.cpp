@@ -22,13 +22,10 @@ namespace {
 
 using Array = py::array_t<double>;
 
-/// What `coulomb2d run` stores without --out (app/run_command.cpp): the last two statistics
-/// periods (the analysis needs one, the periodic residual the one before). The same record_from
-/// gives the same steps: recording is part of the computation.
+/// What `coulomb2d run` stores without --out: the same record_from gives the same steps.
 SolveOptions summary_options(const Scene& scene) {
   SolveOptions options;
-  const double T = statistics_period(scene).value_or(run_duration(scene));
-  options.record_from = std::max(0.0, run_duration(scene) - 2.0 * T);
+  options.record_from = summary_record_from(scene); // output.hpp: the command's rule
   return options;
 }
 
@@ -40,7 +37,7 @@ nlohmann::json run_summary(const Scene& scene) {
 }
 
 struct Run {
-  Scene scene;
+  SceneDoc doc; // the scene and what it was read from
   Solution sol;
   Analysis an;
 };
@@ -125,7 +122,7 @@ py::dict resampled(const Run& r, double dt, std::optional<double> begin_opt,
       const State q = b.t > a.t ? interpolate_in(a, b, tk) : a.state;
       const Vec2 acc = b.t > a.t ? acceleration_in(a, b, tk) : a.accel;
       const Vec2 F_in =
-          input_force(r.scene.system, r.scene.forcing.value(tk), position(q), velocity(q));
+          input_force(r.doc.scene.system, r.doc.scene.forcing.value(tk), position(q), velocity(q));
       wt(i) = tk;
       wx(i) = q[ix];
       wy(i) = q[iy];
@@ -172,27 +169,27 @@ py::dict intervals(const std::vector<StickInterval>& s) {
 
 void bind_solve(py::module_& m) {
   m.def(
-      "_run", [](const Scene& scene) { return to_python(run_summary(scene)); }, py::arg("scene"),
+      "_run", [](const SceneDoc& d) { return to_python(run_summary(d.scene)); }, py::arg("scene"),
       "The summary of `coulomb2d run --json` (the same record range, the same numbers)");
 
   m.def(
       "_solve",
-      [](const Scene& scene, double record_from) {
+      [](const SceneDoc& d, double record_from) {
         auto r = std::make_unique<Run>();
-        r->scene = scene;
+        r->doc = d;
         {
           py::gil_scoped_release nogil;
           SolveOptions options;
           options.record_from = record_from;
-          r->sol = solve(r->scene, options);
-          r->an = analyse(r->scene, r->sol);
+          r->sol = solve(r->doc.scene, options);
+          r->an = analyse(r->doc.scene, r->sol);
         }
         return r;
       },
       py::arg("scene"), py::arg("record_from"));
 
   py::class_<Run>(m, "Run", "A solved scene: its summary, trajectory, events and stick intervals")
-      .def_property_readonly("scene", [](const Run& r) { return r.scene; })
+      .def_property_readonly("scene", [](const Run& r) { return r.doc; })
       .def_property_readonly("solver", [](const Run& r) { return r.sol.solver; })
       .def_property_readonly("status",
                              [](const Run& r) { return std::string(to_string(r.sol.status)); })
@@ -203,7 +200,7 @@ void bind_solve(py::module_& m) {
       .def(
           "summary",
           [](const Run& r, bool detailed) {
-            return to_python(summary_json(r.scene, r.sol, r.an, detailed));
+            return to_python(summary_json(r.doc.scene, r.sol, r.an, detailed));
           },
           py::arg("detailed") = false)
       .def("steps", &steps)
@@ -230,7 +227,8 @@ void bind_solve(py::module_& m) {
   // count other processes' time slices.
   m.def(
       "_time_run_cpp",
-      [](const Scene& scene, int repeats) {
+      [](const SceneDoc& d, int repeats) {
+        const Scene& scene = d.scene;
         const auto cpu = [] {
           timespec ts{};
           clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
