@@ -90,7 +90,29 @@ def test_override_errors():
     assert info.value.key == "run.method"
     with pytest.raises(coulomb2d.SceneError) as info:
         coulomb2d.run(fig6, alpha=-3.0)
-    assert info.value.key == "run.alpha" and str(info.value).startswith(fig6 + ": run.alpha")
+    assert info.value.key == "run.alpha"
+    # the overrides go through the scene reader as the command's flags do: its message but for
+    # the name of the keyword
+    code, err = cli_error("run", fig6, "--alpha", "-3")
+    assert code == 2 and err.splitlines()[0] == "error: " + str(info.value).replace(
+        "alpha = ", "--alpha = ", 1)
+    assert str(info.value).startswith(fig6 + ": alpha = -3 (run.alpha): must be")
+    # (the command echoes a number as typed, the module as the reader prints it: the same text
+    # for these)
+    for flag, value, typed in [("model", "exakt", "exakt"), ("method", "rk5", "rk5"),
+                               ("periods", 1e12, "1e+12"), ("duration", -1.0, "-1"),
+                               ("rtol", 2.0, "2")]:
+        with pytest.raises(coulomb2d.SceneError) as info:
+            coulomb2d.run(fig6, **{flag: value})
+        code, err = cli_error("run", fig6, f"--{flag}", typed)
+        assert code == 2 and err.splitlines()[0] == "error: " + str(info.value).replace(
+            f"{flag} = ", f"--{flag} = ", 1), (flag, str(info.value), err)
+    # a later override replaces an earlier one; a model change keeps an overridden method
+    s = coulomb2d.load(fig6).with_overrides(alpha=-3.0 + 5.0, method="rk4")
+    s = s.with_overrides(alpha=3e4, model="xia-isotropic")
+    assert s.alpha == 3e4 and s.model == "xia-isotropic" and s.method == "rk4"
+    assert s.overrides == {"run.alpha": 3e4, "run.method": "rk4", "run.model": "xia-isotropic"}
+    assert coulomb2d.load(fig6).with_overrides(model="exact").method == "event"  # reset
     with pytest.raises(TypeError):
         coulomb2d.run(fig6, alhpa=3.0)  # not an override
     with pytest.raises(ValueError, match="record_from"):

@@ -1,8 +1,9 @@
-"""solve/run release the GIL: Python threads run while a scene is solved, and threads solving
-at once give the numbers of a serial run."""
+"""solve/run/orbit/sweep release the GIL: Python threads run while a scene is solved or a sweep
+computed, and threads solving at once give the numbers of a serial run."""
 import sys
 import threading
 import time
+import tomllib
 from concurrent.futures import ThreadPoolExecutor
 
 import coulomb2d
@@ -20,12 +21,17 @@ def test_threads_give_the_serial_numbers():
     assert threaded == serial
 
 
-def test_the_gil_is_released():
-    """A Python thread counts while the main thread solves: with the GIL held it would get at
-    most a few switch intervals (sys.getswitchinterval(), 5 ms; a GIL-holding C loop of 2.6 s in
-    the solve's place let it count for 3) of a run that lasts ~1.2 s. The bound asks for ten
-    switch intervals' worth of counting, not a share of the run: on a loaded machine the
-    operating system, not the GIL, decides how much the thread runs."""
+def test_orbits_in_threads_give_the_serial_numbers():
+    paths = [f"reproductions/scenes/{s}.toml" for s in ["fig6", "fig7_left", "fig7_right", "fig8"]]
+    key = lambda o: (o["multipliers"].tolist(), o["fixed_point"].tolist(), o["stats"])
+    serial = [key(coulomb2d.orbit(p, model="exact")) for p in paths]
+    with ThreadPoolExecutor(4) as pool:
+        threaded = list(pool.map(lambda p: key(coulomb2d.orbit(p, model="exact")), paths))
+    assert threaded == serial
+
+
+def counts_during(work):
+    """(counts of a Python thread while work() runs, counts per second alone, seconds)."""
     count = 0
     stop = threading.Event()
 
@@ -39,11 +45,35 @@ def test_the_gil_is_released():
     time.sleep(0.05)
     before = count
     t0 = time.perf_counter()
-    coulomb2d.run(FIG6, **LONG)
+    work()
     elapsed = time.perf_counter() - t0
     during = count - before
     stop.set()
     t.join()
-    rate = before / 0.05  # counts per second with the thread alone
+    return during, before / 0.05, elapsed
+
+
+def test_the_gil_is_released_during_a_sweep():
+    """As below, for a sweep of two long points (Fig. 6, exact law, 600 periods) on one
+    thread, ~1.2 s."""
+    with open(FIG6, "rb") as f:
+        scene = tomllib.load(f)
+    scene["run"] = {"model": "exact", "periods": 600}
+    sweep = {"scene": scene, "axis": [{"keys": ["system.mu_k", "system.mu_s"],
+                                       "values": [0.4, 0.41]}]}
+    rows = []
+    during, rate, elapsed = counts_during(lambda: rows.extend(coulomb2d.sweep(sweep, threads=1)))
+    assert [r["status"] for r in rows] == ["finished", "finished"]
+    assert elapsed > 0.3, elapsed
+    assert during > 10 * sys.getswitchinterval() * rate, (during, rate, elapsed)
+
+
+def test_the_gil_is_released():
+    """A Python thread counts while the main thread solves: with the GIL held it would get at
+    most a few switch intervals (sys.getswitchinterval(), 5 ms; a GIL-holding C loop of 2.6 s in
+    the solve's place let it count for 3) of a run that lasts ~1.2 s. The bound asks for ten
+    switch intervals' worth of counting, not a share of the run: on a loaded machine the
+    operating system, not the GIL, decides how much the thread runs."""
+    during, rate, elapsed = counts_during(lambda: coulomb2d.run(FIG6, **LONG))
     assert elapsed > 0.3, elapsed  # the scene is long enough for the test to mean something
     assert during > 10 * sys.getswitchinterval() * rate, (during, rate, elapsed)
