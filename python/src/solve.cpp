@@ -13,6 +13,7 @@
 #include "coulomb2d/analysis.hpp"
 #include "coulomb2d/input_force.hpp"
 #include "coulomb2d/output.hpp"
+#include "coulomb2d/run_budget.hpp"
 #include "coulomb2d/solve.hpp"
 #include "coulomb2d/trajectory.hpp"
 
@@ -29,8 +30,17 @@ SolveOptions summary_options(const Scene& scene) {
   return options;
 }
 
+/// A run past the limits of run_budget.hpp is refused before it starts, as `coulomb2d run`
+/// refuses it (docs/run.md): ValueError with the numbers and the keys to change.
+void check_budget(const Scene& scene, double record_from) {
+  if (const auto why = check_run_budget(scene, {record_from, false, std::nullopt}))
+    throw std::invalid_argument(
+        (scene.source.empty() ? std::string("<scene>") : scene.source.string()) + ": " + *why);
+}
+
 /// The summary of `coulomb2d run --json`, computed without the GIL.
 nlohmann::json run_summary(const Scene& scene) {
+  check_budget(scene, summary_record_from(scene));
   py::gil_scoped_release nogil;
   const Solution sol = solve(scene, summary_options(scene));
   return summary_json(scene, sol, analyse(scene, sol), false);
@@ -175,6 +185,7 @@ void bind_solve(py::module_& m) {
   m.def(
       "_solve",
       [](const SceneDoc& d, double record_from) {
+        check_budget(d.scene, record_from);
         auto r = std::make_unique<Run>();
         r->doc = d;
         {

@@ -128,3 +128,16 @@ def test_file_errors(tmp_path):
         coulomb2d.load(os.path.join(str(tmp_path), latin1))
     assert info.value.file.endswith(latin1)  # the name as os.fsdecode spells it
     assert "caf\\xe9.toml" in str(info.value)  # the message: the reader's \xe9 escape
+
+
+def test_runs_past_the_limits_are_refused_as_by_the_command():
+    """docs/run.md: a run that would certainly exceed a limit is refused before it starts."""
+    fig6 = "reproductions/scenes/fig6.toml"
+    flags = dict(model="xia", method="rk4", dt=1e-12)  # 3.1e13 steps for one period
+    with pytest.raises(ValueError) as info:
+        coulomb2d.run(fig6, **flags)
+    assert "run.max_steps" in str(info.value) or "run.dt" in str(info.value)
+    code, err = cli_error("run", fig6, "--model", "xia", "--method", "rk4", "--dt", "1e-12")
+    assert code == 2 and err.splitlines()[0] == "error: " + str(info.value)
+    with pytest.raises(ValueError):
+        coulomb2d.solve(fig6, **flags)
