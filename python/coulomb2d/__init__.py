@@ -15,7 +15,7 @@ of a scene file (docs/scene-files.md). Bad input raises SceneError (a ValueError
 
     orb = coulomb2d.orbit("reproductions/scenes/fig6.toml", model="exact")
     orb["multipliers"]                   # complex numpy array, as `coulomb2d orbit --json`
-    rows = coulomb2d.sweep("examples/sweeps/fig6_omega.toml", threads=2)   # list of dicts
+    rows = coulomb2d.sweep("examples/sweeps/frequency_sweep.toml", threads=2)   # list of dicts
     cols = coulomb2d.columns(rows)       # the same as numpy columns
 """
 
