@@ -66,6 +66,7 @@ add_subdirectory(solver)
 add_subdirectory(reference)
 add_subdirectory(sweep) # parameter space: sweeps, MPI, regime maps (docs/sweeps.md)
 add_subdirectory(orbits) # periodic orbits and their stability (issue 15)
+add_subdirectory(continuation) # frequency response by continuation (issue 16)
 if(COULOMB2D_BUILD_APP OR COULOMB2D_BUILD_REPRODUCTIONS)
   add_subdirectory(outputs) # output folders replaced whole, programs run without a shell
   add_subdirectory(reproductions)

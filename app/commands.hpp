@@ -11,5 +11,6 @@ void add_reproduce_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_map_command(CLI::App& app, int& exit_code);
 void add_orbit_command(CLI::App& app, int& exit_code); ///< orbit_command.cpp (issue 15)
+void add_continue_command(CLI::App& app, int& exit_code); ///< continue_command.cpp (issue 16)
 
 } // namespace coulomb2d::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   coulomb2d::app::add_sweep_command(app, exit_code);
   coulomb2d::app::add_map_command(app, exit_code);
   coulomb2d::app::add_orbit_command(app, exit_code);
+  coulomb2d::app::add_continue_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -459,6 +459,47 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
   return s;
 }
 
+Sweep scene_axis(const fs::path& scene_file, const std::vector<std::string>& keys,
+                 const std::string& flag) {
+  Sweep s;
+  s.file = scene_file;
+  s.base_name = scene_file;
+  const std::string name = printable(scene_file.string(), 4096);
+  const auto fail_file = [&](const std::string& why) {
+    throw SceneError(scene_file.string(), "(file)",
+                     name + ": (file): cannot read the scene file: " + why,
+                     "a readable TOML file");
+  };
+  s.base_text = read_text(scene_file, "a scene file is a few hundred bytes of TOML",
+                          scene_max_file_bytes, fail_file);
+  s.base = parse_scene(s.base_text, scene_file);
+  const auto refuse = [&](const std::string& key, const std::string& why,
+                          const std::string& allowed) {
+    throw SceneError(scene_file.string(), printable(key, 200),
+                     name + ": " + flag + " " + printable(key, 200) + ": " + why, allowed);
+  };
+  if (keys.empty()) refuse("", "no scene key given", "a sweepable scene key");
+  const toml::table base_table = toml::parse(s.base_text, scene_file.string());
+  std::vector<std::string> seen;
+  for (const std::string& k : keys) {
+    if (!detail::is_sweepable(k)) {
+      std::string why = "not a sweepable scene key";
+      if (const auto m = closest_match(k, sweepable_keys())) why += "; did you mean '" + *m + "'?";
+      refuse(k,
+             why + " (allowed: " + join(sweepable_keys()) +
+                 ", forcing.x.harmonics[N].beta/Omega/phi and the same for y)",
+             "a sweepable scene key");
+    }
+    if (std::find(seen.begin(), seen.end(), k) != seen.end())
+      refuse(k, "given twice", "each key once");
+    if (const auto why = detail::structure_problem(base_table, k, keys))
+      refuse(k, *why, "a key the scene's structure allows");
+    seen.push_back(k);
+  }
+  s.axes.push_back(Axis{keys, {}, "list"});
+  return s;
+}
+
 Sweep read_sweep(const fs::path& file) {
   const std::string name = file.string();
   const auto fail = [&](const std::string& why) {

@@ -68,6 +68,14 @@ Sweep read_sweep(const std::filesystem::path& file);
 /// The same from TOML text; `name` stands for the file in messages and resolves relative paths.
 Sweep parse_sweep(std::string_view toml_text, const std::filesystem::path& name);
 
+/// A one-axis sweep over a scene file, for a program that moves the keys itself (`coulomb2d
+/// continue`): the scene file read by the scene reader, `keys` checked as a sweep file's axis
+/// keys are (sweepable, each once, not contradicting the scene's structure), with messages that
+/// name `flag` (e.g. "--param") and the key. The axis has no values; point_scene(s, {p}) is the
+/// scene at p. Throws SceneError.
+Sweep scene_axis(const std::filesystem::path& scene_file, const std::vector<std::string>& keys,
+                 const std::string& flag);
+
 /// The keys an axis may name: the numeric scalar keys of a scene file (docs/scene-files.md), with
 /// `harmonics[N]` terms, plus `forcing.phase_difference` (phi_y - phi_x: sets forcing.y.phi to
 /// forcing.x.phi + value).
