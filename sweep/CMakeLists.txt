@@ -8,7 +8,7 @@ target_include_directories(coulomb2d_sweep PUBLIC
 find_package(Threads REQUIRED)
 target_link_libraries(coulomb2d_sweep
   PUBLIC coulomb2d::solver nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE coulomb2d_warnings tomlplusplus::tomlplusplus)
+  PRIVATE coulomb2d::orbits coulomb2d_warnings tomlplusplus::tomlplusplus)
 coulomb2d_install_library(coulomb2d_sweep NAME sweep HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include
                           DEPENDENCIES Threads)
 if(COULOMB2D_BUILD_APP) # coulomb2d-mpi needs CLI11 and, optionally found, MPI

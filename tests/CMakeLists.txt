@@ -46,9 +46,10 @@ gtest_discover_tests(independent_slow_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX 
 add_test(NAME mutation COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation/mutate.py
                                --work ${CMAKE_BINARY_DIR}/mutation)
 set_tests_properties(mutation PROPERTIES LABELS mutation TIMEOUT 14400)
-coulomb2d_test_folder(sweep coulomb2d::sweep)
+coulomb2d_test_folder(sweep coulomb2d::sweep coulomb2d::reference)
 
 coulomb2d_test_folder(orbits coulomb2d::orbits coulomb2d::reference Eigen3::Eigen)
+coulomb2d_test_folder(continuation coulomb2d::continuation coulomb2d::reference coulomb2d::sweep)
 add_test(NAME cli_orbit COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/orbits/orbit_cli.py
                                 $<TARGET_FILE:coulomb2d> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_orbit PROPERTIES LABELS cli TIMEOUT 300)

@@ -345,6 +345,12 @@ Stop stop_time(const Slide& slide, double lo, double hi, const Jet& jlo, const J
                std::int64_t& calls) {
   const double s = slide.s, L = hi - lo;
   const double K = 1.01 * slide.bound3_until(hi); // (1 %: the round-off of the bound)
+  // The root is returned inside [lo, hi]: the grid's propagated u(lo) > 0 and the direct closed
+  // form's can differ in the last bits, putting the Newton root an ulp before lo, behind the
+  // sample at lo; the recorder then drops the reversal's two samples (time order) and the dense
+  // output interpolates across the switch (found by coulomb2d continue's energy balance, 2e-6).
+  const double lo0 = lo, hi0 = hi;
+  const auto inside = [&](double t) { return std::clamp(t, lo0, hi0); };
   const auto tol = [](double a, double b) {
     return 1e-14 + 4.0 * eps * std::max(std::abs(a), std::abs(b));
   };
@@ -360,12 +366,12 @@ Stop stop_time(const Slide& slide, double lo, double hi, const Jet& jlo, const J
     const double newton = -u / du;
     if (K * (hi - lo) <= 0.5 * std::abs(du) &&
         K * newton * newton <= 0.25 * tol(t, t) * std::abs(du))
-      return {t + newton, j.z + j.dz * newton, j.G + j.dG * newton, j.dG}; // z' newton ~ 0
+      return {inside(t + newton), j.z + j.dz * newton, j.G + j.dG * newton, j.dG}; // z' newton ~ 0
     const double den = 2.0 * du * du - u * d2u;
     const double step = den != 0.0 ? -2.0 * u * du / den : 0.0; // Halley
     const double tn = t + step;
     if (it < 8 && std::abs(step) <= tol(t, t) && tn >= lo && tn <= hi)
-      return {tn, j.z + j.dz * step, j.G + j.dG * step, j.dG}; // converged: a step ~ 0 more
+      return {inside(tn), j.z + j.dz * step, j.G + j.dG * step, j.dG}; // converged: a step ~ 0 more
     if (hi - lo <= tol(lo, hi)) break;
     t = it < 8 && tn > lo && tn < hi ? tn : 0.5 * (lo + hi);
   }

@@ -6,6 +6,8 @@
 #include <exception>
 #include <sstream>
 
+#include "coulomb2d/orbits/orbit_json.hpp"
+#include "coulomb2d/orbits/periodic_orbit.hpp"
 #include "coulomb2d/output.hpp"
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/solve.hpp"
@@ -46,6 +48,40 @@ PointResult run_point(const Scene& scene) {
   return r;
 }
 
+PointResult orbit_point(const Scene& scene) {
+  PointResult r;
+  try {
+    if (!scene.forcing.harmonic_only() || !statistics_period(scene)) {
+      r.status = "invalid";
+      r.message = !scene.forcing.harmonic_only()
+                      ? "forcing: an orbit needs harmonic forcing (a time series has no period map)"
+                      : "run.period: the forcing frequencies have no common period; an orbit "
+                        "needs one";
+      return r;
+    }
+    orbits::PeriodicOrbit orb;
+    try {
+      orb = orbits::periodic_orbit(scene);
+    } catch (const SceneError& e) {
+      // the scene was valid: an iterate of the orbit solver left the valid range (a diverging
+      // Newton iteration), a failure of the orbit, not of the input
+      r.status = std::string(orbits::to_string(orbits::OrbitStatus::failed));
+      r.message = std::string("the orbit solver diverged: ") + e.what();
+      return r;
+    }
+    r.status = orb.converged ? "finished" : std::string(orbits::to_string(orb.status));
+    r.message = orb.message;
+    r.summary = orbits::orbit_json(scene, orb);
+  } catch (const SceneError& e) {
+    r.status = "invalid";
+    r.message = e.what();
+  } catch (const std::exception& e) {
+    r.status = "error";
+    r.message = e.what();
+  }
+  return r;
+}
+
 PointResult evaluate(const Sweep& s, const std::vector<double>& axis_values) {
   Scene scene;
   try {
@@ -57,7 +93,7 @@ PointResult evaluate(const Sweep& s, const std::vector<double>& axis_values) {
     const std::size_t at = w.find(": " + e.key());
     return PointResult{"invalid", at == std::string::npos ? w : w.substr(at + 2), std::nullopt};
   }
-  return run_point(scene);
+  return s.what == What::orbit ? orbit_point(scene) : run_point(scene);
 }
 
 Row evaluate_row(const Sweep& s, std::size_t index) {

@@ -14,7 +14,10 @@ namespace coulomb2d::sweep {
 int regime(const PointResult& r) {
   if (r.status != "finished" || !r.summary) return regime_failed;
   const nlohmann::json& stick = summary_field(*r.summary, "stick_fraction");
-  const nlohmann::json& steady = summary_field(*r.summary, "steady");
+  // a run's steady flag; an orbit is periodic by construction once Newton converged
+  const nlohmann::json& steady = r.summary->contains("steady")
+                                     ? summary_field(*r.summary, "steady")
+                                     : summary_field(*r.summary, "converged");
   const nlohmann::json& stops = summary_field(*r.summary, "stops_per_period");
   if (!stick.is_number() || !stops.is_number()) return regime_failed;
   if (stick.get<double>() >= 1.0) return regime_rest;

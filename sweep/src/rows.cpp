@@ -45,6 +45,42 @@ const std::vector<std::string>& summary_fields() {
   return fields;
 }
 
+const std::vector<std::string>& orbit_fields() {
+  // In the order orbit_json (orbits/src/orbit_json.cpp) writes them; tests/sweep/orbit_point_test
+  // checks that this list is every number and boolean of a real orbit's JSON (a line orbit's:
+  // line.transverse_continuous; alpha, a setting, is left out as in summary_fields).
+  static const std::vector<std::string> fields{"converged",
+                                               "multiple",
+                                               "period",
+                                               "window_start",
+                                               "section_time",
+                                               "residual",
+                                               "residual_tolerance",
+                                               "residual_solver",
+                                               "newton_iterations",
+                                               "spectral_radius",
+                                               "stable",
+                                               "stability_margin",
+                                               "differentiable",
+                                               "line.transverse_continuous",
+                                               "stops_per_period",
+                                               "full_stop",
+                                               "stick_fraction",
+                                               "max_abs_x",
+                                               "max_abs_y",
+                                               "max_radius",
+                                               "dissipation_per_period",
+                                               "stats.rhs_calls",
+                                               "stats.periods_integrated",
+                                               "stats.warmup_periods",
+                                               "stats.map_evaluations"};
+  return fields;
+}
+
+const std::vector<std::string>& point_fields(What what) {
+  return what == What::orbit ? orbit_fields() : summary_fields();
+}
+
 std::vector<std::string> columns(const Sweep& s) {
   std::vector<std::string> c{"index"};
   for (std::size_t a = 0; a < s.axes.size(); ++a) c.push_back("i" + std::to_string(a));
@@ -52,7 +88,7 @@ std::vector<std::string> columns(const Sweep& s) {
     for (const std::string& k : a.keys) c.push_back(k);
   c.push_back("status");
   c.push_back("message");
-  for (const std::string& f : summary_fields()) c.push_back(f);
+  for (const std::string& f : point_fields(s.what)) c.push_back(f);
   return c;
 }
 
@@ -170,7 +206,7 @@ Row make_row(const Sweep& s, std::size_t index, std::string_view status, std::st
   const std::string st = printable(status), msg = printable(message);
   l.add("status", csv_field(st), json_string(st));
   l.add("message", csv_field(msg), json_string(msg));
-  for (const std::string& f : summary_fields()) {
+  for (const std::string& f : point_fields(s.what)) {
     const nlohmann::json& v = summary ? summary_field(*summary, f) : summary_field({}, f);
     if (v.is_boolean()) {
       const char* b = v.get<bool>() ? "true" : "false";

@@ -263,9 +263,12 @@ Axis read_axis(const Context& c, const toml::table& t, const std::string& path) 
   return axis;
 }
 
-MapSettings read_map(const Context& c, const toml::table& t) {
+MapSettings read_map(const Context& c, const toml::table& t, What what) {
   check_keys(c, t, "map", map_keys);
   MapSettings m;
+  // an orbit map draws the stability too
+  if (what == What::orbit)
+    m.fields = {"stops_per_period", "stick_fraction", "max_abs_x", "spectral_radius", "stable"};
   if (const auto v = number(c, t, "map.refine", "refine", "a finite number in [0, 0.5)")) {
     if (!(*v >= 0 && *v < 0.5))
       c.fail(t.get("refine")->source(), "map.refine",
@@ -288,7 +291,7 @@ MapSettings read_map(const Context& c, const toml::table& t) {
         c.fail(el.source(), "map.fields[" + std::to_string(i) + "]",
                ": wrong type (" + type_name(el) + "); must be a summary field name");
       const std::string& name = el.as_string()->get();
-      const auto& known = summary_fields();
+      const auto& known = point_fields(what);
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         std::string rest = " = \"" + printable(name) + "\": not a summary field";
         if (const auto near = closest_match(name, known)) rest += "; did you mean '" + *near + "'?";
@@ -350,12 +353,8 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
 
   if (const auto w = string(c, doc, "what", "what", "\"run\" or \"orbit\"")) {
     const toml::source_region& r = doc.get("what")->source();
-    if (*w == "orbit")
-      c.fail(r, "what",
-             " = \"orbit\": periodic orbits are not available in this build (the orbit solver, "
-             "library coulomb2d::orbits, is not part of it yet); allowed: \"run\"",
-             "\"run\"");
-    if (*w != "run")
+    if (*w == "orbit") s.what = What::orbit;
+    if (*w != "run" && *w != "orbit")
       c.fail(r, "what", " = \"" + printable(*w) + "\": must be \"run\" or \"orbit\"",
              "\"run\" or \"orbit\"");
   }
@@ -454,7 +453,7 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
   if (const toml::node* mn = doc.get("map")) {
     const toml::table* mt = mn->as_table();
     if (!mt) c.fail(mn->source(), "map", ": wrong type (" + type_name(*mn) + "); must be a table");
-    s.map = read_map(c, *mt);
+    s.map = read_map(c, *mt, s.what);
   }
   return s;
 }
@@ -467,8 +466,7 @@ Sweep scene_axis(const fs::path& scene_file, const std::vector<std::string>& key
   const std::string name = printable(scene_file.string(), 4096);
   const auto fail_file = [&](const std::string& why) {
     throw SceneError(scene_file.string(), "(file)",
-                     name + ": (file): cannot read the scene file: " + why,
-                     "a readable TOML file");
+                     name + ": (file): cannot read the scene file: " + why, "a readable TOML file");
   };
   s.base_text = read_text(scene_file, "a scene file is a few hundred bytes of TOML",
                           scene_max_file_bytes, fail_file);

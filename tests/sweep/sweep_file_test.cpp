@@ -134,8 +134,9 @@ TEST(SweepFile, BadInputNamesTheFileTheKeyAndWhatIsAllowed) {
        "no term 0 in forcing.x.harmonics"},
       {head + "[[axis]]\nkey = \"system.xi_x\"\nvalues = [1]\n", "axis[0].key",
        "the base scene gives system.xi"},
-      {head + "what = \"orbit\"\n[[axis]]\nkey = \"system.mu_k\"\nvalues = [1]\n", "what",
-       "periodic orbits are not available in this build"},
+      {head + "what = \"orbit\"\n[[axis]]\nkey = \"system.mu_k\"\nvalues = [1]\n[map]\n"
+              "fields = [\"steady\"]\n",
+       "map.fields[0]", "not a summary field"}, // an orbit has no steady flag
       {head + "what = \"runs\"\n[[axis]]\nkey = \"system.mu_k\"\nvalues = [1]\n", "what",
        "must be \"run\" or \"orbit\""},
       {head + "axes = 1\n", "axes", "did you mean 'axis'?"},

@@ -92,8 +92,8 @@ def bad_input(exe, d):
     cases = [
         ("unknown key", "scene = \"base1d.toml\"\n[[axis]]\nkey = \"system.mu_kk\"\nvalues = [1]\n",
          [], "axis[0].key", "did you mean 'system.mu_k'?"),
-        ("orbit refused", "scene = \"base1d.toml\"\nwhat = \"orbit\"\n[[axis]]\nkey = \"system.mu_k\"\n"
-         "values = [1]\n", [], "what", "not available in this build"),
+        ("what misspelt", "scene = \"base1d.toml\"\nwhat = \"orbits\"\n[[axis]]\nkey = \"system.mu_k\"\n"
+         "values = [1]\n", [], "what", "must be \"run\" or \"orbit\""),
         ("syntax", "scene = \"base1d.toml\"\n[[axis]\n", [], "(syntax)", "not valid TOML"),
         ("missing base scene", "scene = \"nope.toml\"\n[[axis]]\nkey = \"system.mu_k\"\nvalues = [1]\n",
          [], "scene", "cannot read the scene file"),

@@ -20,7 +20,7 @@ Scene point_scene(const Sweep&, const std::vector<double>& axis_values);
 /// What a point gave: its status, a message, and the summary of `coulomb2d run --json`
 /// (summary_json of the run and its analysis) when there is one.
 struct PointResult {
-  std::string status;  ///< "finished", a solver status, "invalid" or "error"
+  std::string status;  ///< "finished", a solver or orbit status, "invalid" or "error"
   std::string message; ///< why, when status is not "finished"
   std::optional<nlohmann::json> summary;
 };
@@ -29,7 +29,15 @@ struct PointResult {
 /// summary). Never throws: an exception becomes status "error".
 PointResult run_point(const Scene&);
 
-/// point_scene + run_point at the given axis values ("invalid" when the reader refuses them).
+/// The periodic orbit of a scene as `coulomb2d orbit SCENE --json` computes it (the orbit
+/// solver's defaults), its summary orbit_json. Status "finished" when Newton converged, else the
+/// orbit's status ("not_converged", "failed") with its message: an orbit that did not converge is
+/// a failed point, never a row of numbers that look like an orbit (its fields are still the
+/// last iterate's, under that status). Never throws.
+PointResult orbit_point(const Scene&);
+
+/// point_scene + run_point (orbit_point for what = "orbit") at the given axis values ("invalid"
+/// when the reader refuses them).
 PointResult evaluate(const Sweep&, const std::vector<double>& axis_values);
 
 /// The row of grid point `index`.

@@ -18,8 +18,14 @@ namespace coulomb2d::sweep {
 /// settings (inputs, not results).
 const std::vector<std::string>& summary_fields();
 
+/// The numbers and booleans of `coulomb2d orbit --json` (orbit_json), flattened the same way:
+/// the fields of a `what = "orbit"` point.
+const std::vector<std::string>& orbit_fields();
+/// summary_fields() or orbit_fields().
+const std::vector<std::string>& point_fields(What);
+
 /// index, i0 ... i<k-1> (the position on each axis), every axis key, status, message, then the
-/// summary fields.
+/// point fields (point_fields(sweep.what)).
 std::vector<std::string> columns(const Sweep&);
 /// The CSV header line (without the newline).
 std::string csv_header(const Sweep&);

@@ -15,7 +15,7 @@ namespace coulomb2d::sweep {
 /// What each point computes.
 enum class What {
   run,   ///< a full run: the summary fields of `coulomb2d run --json`
-  orbit, ///< a periodic orbit (needs coulomb2d::orbits; refused while it is not built)
+  orbit, ///< a periodic orbit: the numbers of `coulomb2d orbit --json` (orbit_fields)
 };
 
 /// One axis: scene keys moved together through one list of values.
@@ -30,7 +30,8 @@ struct MapSettings {
   /// Relative bracket width at which the bisection of a cell edge stops: the edge's parameter
   /// is known to `refine` times the axis span (0: no refinement).
   double refine = 1e-9;
-  /// Summary fields drawn as heatmaps, besides the regime.
+  /// Summary fields drawn as heatmaps, besides the regime (what = "orbit": also
+  /// spectral_radius and stable, the stability layer).
   std::vector<std::string> fields{"stops_per_period", "stick_fraction", "max_abs_x"};
   /// Cell edges whose regimes differ, refined at most (0: all of them).
   std::size_t max_edges = 0;
