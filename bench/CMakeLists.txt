@@ -36,3 +36,7 @@ set_tests_properties(bench_peer_siconos PROPERTIES LABELS peer SKIP_RETURN_CODE 
 add_executable(orbits_bench orbits_bench.cpp)
 target_link_libraries(orbits_bench PRIVATE coulomb2d::solver coulomb2d::orbits benchmark::benchmark
                       coulomb2d_warnings)
+# build/bench/continuation_bench: the 200-point frequency response against marching each Omega.
+add_executable(continuation_bench continuation_bench.cpp)
+target_link_libraries(continuation_bench PRIVATE coulomb2d::continuation benchmark::benchmark
+                      coulomb2d_warnings)

@@ -6,6 +6,7 @@ file(GLOB repro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fig*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/map_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/shaw.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/alpha_convergence.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/frf.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 list(REMOVE_ITEM repro_sources ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
 # The independent reference (tests/independent/lib: a second implementation of the exact law,
@@ -17,7 +18,7 @@ endif()
 add_library(coulomb2d_repro STATIC ${repro_sources})
 target_include_directories(coulomb2d_repro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(coulomb2d_repro PUBLIC coulomb2d::solver coulomb2d::reference coulomb2d::sweep
-                      nlohmann_json::nlohmann_json PRIVATE coulomb2d::orbits coulomb2d::outputs
+                      nlohmann_json::nlohmann_json PRIVATE coulomb2d::orbits coulomb2d::continuation coulomb2d::outputs
                       coulomb2d::independent coulomb2d_warnings)
 target_compile_definitions(coulomb2d_repro PRIVATE
   COULOMB2D_REPRO_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
@@ -30,7 +31,7 @@ endif()
 find_program(GNUPLOT_EXECUTABLE gnuplot REQUIRED)
 
 set(repro_figures fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries alpha_convergence
-    map_denhartog map_elliptic shaw)
+    map_denhartog map_elliptic shaw frf)
 foreach(fig IN LISTS repro_figures)
   add_executable(${fig} ${CMAKE_CURRENT_SOURCE_DIR}/common/main.cpp)
   target_link_libraries(${fig} PRIVATE coulomb2d_repro coulomb2d_warnings)

@@ -18,6 +18,8 @@ const char* to_string(SpecialKind k) {
     return "test";
   case SpecialKind::fold:
     return "fold";
+  case SpecialKind::branch:
+    return "branch";
   }
   return "?";
 }
@@ -69,6 +71,7 @@ public:
     b_.points.push_back(std::move(p0));
 
     double ds = o_.ds;
+    int at_min = 0;
     while (true) {
       const BranchPoint& last = b_.points.back();
       if (static_cast<int>(b_.points.size()) >= o_.max_points)
@@ -130,6 +133,15 @@ public:
       if (back)
         return stop("the branch turned back and left the interval at p = " + num(o_.from) +
                     " (a fold: see the special points) before reaching p = " + num(o_.to));
+      if (ds <= 2.0 * o_.ds_min) {
+        if (++at_min >= o_.max_steps_at_min)
+          return stop("at p = " + num(b_.points.back().p) +
+                      " the branch does not advance: " + std::to_string(at_min) +
+                      " steps in a row at the smallest step " + num(o_.ds_min) +
+                      " (a nonsmooth point where the solution may cease to exist)");
+      } else {
+        at_min = 0;
+      }
       // step-size control
       if (!fallback) {
         if (c.iterations <= 3)
@@ -267,11 +279,20 @@ private:
     return t / t.norm();
   }
 
+  double augmented_det(const MatrixXd& J, const VectorXd& t) const {
+    MatrixXd A(n_ + 1, n_ + 1);
+    A.topRows(n_) = J;
+    A.row(n_) = t.transpose();
+    return A.determinant();
+  }
+
   BranchPoint make_point(const Corrected& c, const VectorXd& t_ref, double sigma) {
     BranchPoint p;
     p.u = to_vec(c.x.head(n_));
     p.p = c.x[n_];
-    p.tangent = to_vec(tangent(c.J, t_ref));
+    const VectorXd t = tangent(c.J, t_ref);
+    p.tangent = to_vec(t);
+    p.det = augmented_det(c.J, t);
     p.sigma = sigma;
     p.corrector_iterations = c.iterations;
     ++b_.stats.observations;
@@ -293,6 +314,8 @@ private:
     }
     if (sign(a.tangent[n_]) * sign(next.tangent[n_]) < 0.0)
       found.push_back(refine(SpecialKind::fold, -1, k, a, next));
+    if (sign(a.det) * sign(next.det) < 0.0)
+      found.push_back(refine(SpecialKind::branch, -1, k, a, next));
     std::sort(found.begin(), found.end(),
               [](const SpecialPoint& l, const SpecialPoint& r) { return l.lo.sigma < r.lo.sigma; });
     for (auto& s : found) b_.special.push_back(std::move(s));
@@ -308,6 +331,8 @@ private:
       return sign(m.observation.tests[test]) == sign(a.observation.tests[test]);
     case SpecialKind::fold:
       return sign(m.tangent[n]) == sign(a.tangent[n]);
+    case SpecialKind::branch:
+      return sign(m.det) == sign(a.det);
     }
     return true;
   }
@@ -344,7 +369,8 @@ private:
       const VectorXd mid = 0.5 * (xl + xh);
       ++s.bisections;
       Corrected cm = correct(mid, c, mid);
-      if (!cm.ok && kind != SpecialKind::fold) cm = fixed(mid, mid[n_]);
+      if (!cm.ok && kind != SpecialKind::fold && kind != SpecialKind::branch)
+        cm = fixed(mid, mid[n_]);
       if (!cm.ok) {
         s.resolved = false;
         s.message = "the bisection stopped at p = " + num(mid[n_]) + ": " + cm.why;
@@ -354,10 +380,12 @@ private:
       BranchPoint m;
       m.u = to_vec(cm.x.head(n_));
       m.p = cm.x[n_];
-      m.tangent = to_vec(tangent(cm.J, tl));
+      const VectorXd tm = tangent(cm.J, tl);
+      m.tangent = to_vec(tm);
+      m.det = augmented_det(cm.J, tm);
       m.sigma = s.lo.sigma + (cm.x - xl).norm();
       m.corrector_iterations = cm.iterations;
-      if (kind != SpecialKind::fold) {
+      if (kind == SpecialKind::label || kind == SpecialKind::test) {
         ++b_.stats.observations;
         m.observation = P_.observe(m.u, m.p);
         if (!m.observation.ok ||

@@ -276,6 +276,8 @@ std::string special_kind(const SpecialPoint& s, const OrbitPoint& lo, const Orbi
     return "stop_count";
   case SpecialKind::fold:
     return "fold";
+  case SpecialKind::branch:
+    return "branch_point";
   case SpecialKind::test: {
     // the multiplier nearest the unit circle on the bracket's unstable side
     const OrbitPoint& u = lo.spectral_radius > hi.spectral_radius ? lo : hi;

@@ -22,12 +22,13 @@ FigureEntry find_figure(std::string_view name) {
   if (name == "map_elliptic") return reproduce_map_elliptic;
   if (name == "shaw") return reproduce_shaw;
   if (name == "alpha_convergence") return reproduce_alpha_convergence;
+  if (name == "frf") return reproduce_frf;
   return nullptr;
 }
 
 const char* figure_names() {
   return "fig3 | fig4 | fig5 | fig6 | fig7 | fig8 | denhartog | beyond_timeseries | "
-         "alpha_convergence | map_denhartog | map_elliptic | shaw";
+         "alpha_convergence | map_denhartog | map_elliptic | shaw | frf";
 }
 
 int figure_main(std::string_view figure, int argc, char** argv, const char* default_out) {

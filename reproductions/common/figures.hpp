@@ -18,11 +18,12 @@ int reproduce_beyond_timeseries(const ReproOptions&); ///< not a figure of the p
 int reproduce_alpha_convergence(const ReproOptions&); ///< not a figure: Xia against alpha
 int reproduce_map_denhartog(const ReproOptions&);     ///< Den Hartog's regime map
 int reproduce_map_elliptic(const ReproOptions&);      ///< elliptic forcing map
-int reproduce_shaw(const ReproOptions&); ///< Shaw's two-stop orbits, not in the paper
+int reproduce_shaw(const ReproOptions&);              ///< Shaw's two-stop orbits, not in the paper
+int reproduce_frf(const ReproOptions&);               ///< frequency responses by continuation
 
 using FigureEntry = int (*)(const ReproOptions&);
 /// The entry point of a figure by name ("fig3" ... "fig8", "denhartog", "beyond_timeseries",
-/// "alpha_convergence", "map_denhartog", "map_elliptic", "shaw"); nullptr when unknown.
+/// "alpha_convergence", "map_denhartog", "map_elliptic", "shaw", "frf"); nullptr when unknown.
 FigureEntry find_figure(std::string_view name);
 /// "fig3 | fig4 | ... | shaw"
 const char* figure_names();

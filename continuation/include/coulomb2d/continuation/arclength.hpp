@@ -78,6 +78,9 @@ struct Options {
   double ds_min = 0.0; ///< the smallest (<= 0: ds_max * 1e-6)
   int max_points = 10000;
   int max_corrector_iterations = 8;
+  /// The branch stops (with the reason) after this many accepted steps in a row at ds_min: it
+  /// does not advance (e.g. where an orbit ceases to exist at a nonsmooth point).
+  int max_steps_at_min = 20;
   /// Special points are refined until their parameter is known to this.
   double parameter_tolerance = 1e-8;
   int max_bisections = 80;
@@ -88,13 +91,17 @@ struct BranchPoint {
   Vector u;
   double p = 0.0;
   Vector tangent;     ///< unit, n + 1 components, the last is dp/dsigma
+  double det = 0.0;   ///< det [G_u G_p; t^T]: its sign changes at a branch point, not at a fold
   double sigma = 0.0; ///< arclength from the first point
   int corrector_iterations = 0;
   bool fallback = false; ///< corrected by the problem's solver at fixed p (not by arclength)
   Observation observation;
 };
 
-enum class SpecialKind { label, test, fold };
+/// branch: det [G_u G_p; t^T] changes sign (a simple branch point, e.g. a symmetry-breaking
+/// pitchfork); there the corrector may land on either branch (the point says which it followed:
+/// a fold reported at the same parameter means it took the branch that turns back).
+enum class SpecialKind { label, test, fold, branch };
 
 struct SpecialPoint {
   SpecialKind kind = SpecialKind::label;
@@ -128,7 +135,7 @@ struct Branch {
 /// point corrected at p = to exactly); otherwise `message` names the parameter and the reason.
 Branch continue_branch(Problem&, const Vector& u0, const Options&);
 
-/// The name of a special kind: "label", "test", "fold".
+/// The name of a special kind: "label", "test", "fold", "branch".
 const char* to_string(SpecialKind);
 
 } // namespace coulomb2d::continuation

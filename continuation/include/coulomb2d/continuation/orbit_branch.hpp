@@ -78,7 +78,9 @@ struct OrbitPoint {
 
 struct OrbitSpecialPoint {
   /// "stop_count", "fold", "unit_multiplier" (a real multiplier through +1: a fold of P or a
-  /// branch point), "period_doubling" (through -1), "neimark_sacker" (a complex pair).
+  /// branch point), "period_doubling" (through -1), "neimark_sacker" (a complex pair),
+  /// "branch_point" (det [G_s G_p; t^T] changes sign: another branch crosses; the continuation
+  /// may go on along either).
   std::string kind;
   double param = 0.0;
   double bracket = 0.0; ///< the parameter bracket width left by the refinement
