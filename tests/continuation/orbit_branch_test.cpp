@@ -23,15 +23,17 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// Fig. 5 (left)'s rotating force: beta 0.5 on both axes, phi_y = pi/2, xi 1, mu 0.4; exact law.
+// Fig. 5 (left)'s rotating force: beta 0.5 on both axes, phi_y - phi_x = pi/2, xi 1, mu 0.4;
+// exact law. phi_x = 0.7 rather than Fig. 5's 0: by rotation invariance the circle and its lag
+// behind the x forcing are the same, and the lag's reference to the forcing phase is tested.
 Scene circle_scene(double Omega) {
   Scene s;
   s.system.xi_x = 1.0;
   s.system.xi_y = 1.0;
   s.system.mu_s = 0.4;
   s.system.mu_k = 0.4;
-  s.forcing.x = AxisForcing::harmonic(0.5, Omega, 0.0);
-  s.forcing.y = AxisForcing::harmonic(0.5, Omega, pi / 2);
+  s.forcing.x = AxisForcing::harmonic(0.5, Omega, 0.7);
+  s.forcing.y = AxisForcing::harmonic(0.5, Omega, 0.7 + pi / 2);
   s.run.model = Model::exact;
   return s;
 }
