@@ -308,24 +308,24 @@ int reproduce_frf(const ReproOptions& options) {
                  Kind::quantitative, "stable at Omega 0.5, unstable at the branch's last point");
   res.extra()["shaw"] = branch_summary(shaw);
 
-  const bool circle_ok = circle.complete && e_r <= 5e-11 && e_lag <= 1e-9 && e_mu <= 1e-12 &&
-                         e_diss <= 1e-11 && e_bal <= 1e-12;
-  res.claim("The rotating force's frequency response is the circle A(Omega)", "docs/physics.md",
-            circle_ok ? "continuation meets A, delta and the multipliers over Omega 0.1 ... 3"
-                      : "see the frf_circle checks",
-            circle_ok ? "reproduced" : "not reproduced",
-            "Checks frf_circle_radius, frf_circle_lag, frf_circle_multipliers, "
-            "frf_circle_dissipation, frf_circle_energy_balance.");
-  const bool dh_ok = dh.complete && e_amp <= 1e-11 && mismatches == 0 && bracket <= 1e-8 &&
-                     e_change <= 0.5 * bracket + 1e-12;
-  res.claim("Den Hartog's amplitude where his solution exists, stops where it does not",
-            "Den Hartog (1931)",
-            dh_ok ? "the branch has two stops below Omega " + fmt(change->param, 10) +
-                        " and none above, where Den Hartog's boundary is mu/beta = 0.4"
-                  : "see the frf_denhartog checks",
-            dh_ok ? "reproduced" : "not reproduced",
-            "Checks frf_denhartog_amplitude, frf_denhartog_regime_mismatches, "
-            "frf_denhartog_stop_change_bracket, frf_denhartog_stop_change_vs_boundary.");
+  res.claim({"The rotating force's frequency response is the circle A(Omega)",
+             "docs/physics.md: the exact circle, radius A(Omega) and lag delta(Omega)",
+             "continuation over Omega 0.1 ... 3 meets A to " + fmt(e_r, 2) + ", delta to " +
+                 fmt(e_lag, 2) + " and the closed-form multipliers to " + fmt(e_mu, 2),
+             "Each point is the periodic orbit on the branch; the closed forms share no code "
+             "with it.",
+             {"frf_circle_branch_complete", "frf_circle_radius", "frf_circle_lag",
+              "frf_circle_multipliers", "frf_circle_dissipation", "frf_circle_energy_balance",
+              "frf_circle_stability"}});
+  res.claim({"Den Hartog's amplitude where his solution exists, stops where it does not",
+             "Den Hartog (1931): the non-stop amplitude X0 and his existence boundary",
+             "amplitude to " + fmt(e_amp, 2) + " over " + n1 + "; two stops below Omega " +
+                 (change ? fmt(change->param, 10) : "?") +
+                 " and none above, where the boundary is mu/beta = 0.4 (" + fmt(crossing, 10) + ")",
+             "The stop-count change is refined by bisection with the orbit solver on each side.",
+             {"frf_denhartog_branch_complete", "frf_denhartog_amplitude", "frf_denhartog_lag",
+              "frf_denhartog_regime_mismatches", "frf_denhartog_stop_change_bracket",
+              "frf_denhartog_stop_change_vs_boundary", "frf_denhartog_special_points"}});
 
   // ---- the figure --------------------------------------------------------------------------
   const int bc = branch_block(d, "circle (Fig. 5 left)", circle, true);
