@@ -15,7 +15,7 @@ namespace coulomb2d::sweep {
 /// What each point computes.
 enum class What {
   run,   ///< a full run: the summary fields of `coulomb2d run --json`
-  orbit, ///< a periodic orbit (needs coulomb2d::orbits; refused while it is not built)
+  orbit, ///< a periodic orbit: the numbers of `coulomb2d orbit --json` (orbit_fields)
 };
 
 /// One axis: scene keys moved together through one list of values.
@@ -30,7 +30,8 @@ struct MapSettings {
   /// Relative bracket width at which the bisection of a cell edge stops: the edge's parameter
   /// is known to `refine` times the axis span (0: no refinement).
   double refine = 1e-9;
-  /// Summary fields drawn as heatmaps, besides the regime.
+  /// Summary fields drawn as heatmaps, besides the regime (what = "orbit": also
+  /// spectral_radius and stable, the stability layer).
   std::vector<std::string> fields{"stops_per_period", "stick_fraction", "max_abs_x"};
   /// Cell edges whose regimes differ, refined at most (0: all of them).
   std::size_t max_edges = 0;
@@ -67,6 +68,14 @@ inline constexpr std::size_t sweep_max_file_bytes = 1u << 20;
 Sweep read_sweep(const std::filesystem::path& file);
 /// The same from TOML text; `name` stands for the file in messages and resolves relative paths.
 Sweep parse_sweep(std::string_view toml_text, const std::filesystem::path& name);
+
+/// A one-axis sweep over a scene file, for a program that moves the keys itself (`coulomb2d
+/// continue`): the scene file read by the scene reader, `keys` checked as a sweep file's axis
+/// keys are (sweepable, each once, not contradicting the scene's structure), with messages that
+/// name `flag` (e.g. "--param") and the key. The axis has no values; point_scene(s, {p}) is the
+/// scene at p. Throws SceneError.
+Sweep scene_axis(const std::filesystem::path& scene_file, const std::vector<std::string>& keys,
+                 const std::string& flag);
 
 /// The keys an axis may name: the numeric scalar keys of a scene file (docs/scene-files.md), with
 /// `harmonics[N]` terms, plus `forcing.phase_difference` (phi_y - phi_x: sets forcing.y.phi to
