@@ -91,6 +91,18 @@ int reproduce_denhartog(const ReproOptions& options) {
       }
     }
   }
+  // The closed form as a curve: on a fine grid of Omega (0.4 .. 3.1, step 0.005), NaN where the
+  // non-stop solution does not exist (it is drawn only where it exists).
+  std::vector<int> curves;
+  for (double r : ratios) {
+    curves.push_back(d.block("Den Hartog X0, mu/beta = " + fmt(r) + " (NaN: does not exist)",
+                             "Omega den_hartog_amplitude"));
+    for (int k = 0; k <= 540; ++k) {
+      const double Om = 0.4 + 0.005 * k;
+      const auto dh = reference::den_hartog({beta, Om, xi, r * beta, r * beta});
+      d.row({Om, dh.exists ? dh.amplitude : NAN});
+    }
+  }
   const int ib = d.block("Den Hartog boundary (xi = 0.5)", "Omega mu_over_beta_max");
   json boundary = json::array();
   for (int k = 0; k <= 56; ++k) {
@@ -145,22 +157,29 @@ int reproduce_denhartog(const ReproOptions& options) {
   res.extra()["boundary"] = boundary;
   std::ostringstream gp;
   const std::string f = "'denhartog.dat'";
+  // The closed form is a curve on the fine grid, the exact runs points; offsets keep the markers
+  // at the ends of the axes whole; the keys sit below the panels.
+  const char* colours[] = {"#d62728", "#1f77b4", "#2ca02c"};
   gp << "set multiplot layout 1,2 title 'Den Hartog: 1-D steady amplitude, {/Symbol x} = 0.5, "
-        "{/Symbol b} = 1'\nset grid\nset key top right font ',8'\n"
+        "{/Symbol b} = 1'\nset grid\nset key outside below font ',8' maxrows 3\n"
+     << "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n"
      << "set title 'amplitude against {/Symbol W}'\nset xlabel '{/Symbol W}'\nset ylabel 'X_0'\n"
      << "set logscale y\nplot ";
   for (std::size_t i = 0; i < ratios.size(); ++i)
-    gp << (i ? ", " : "") << f << " index " << blocks[i] << " u 1:2 w p pt 7 ps 1.2 t 'exact, "
-       << "{/Symbol m}/{/Symbol b} = " << fmt(ratios[i]) << "', '' index " << blocks[i]
-       << " u 1:($4 > 0 ? $3 : NaN) w lp dt 2 t 'Den Hartog (exists)'";
+    gp << (i ? ", " : "") << f << " index " << curves[i] << " u 1:2 w l lw 1.5 lc rgb '"
+       << colours[i]
+       << "' t 'Den Hartog X_0 (where it exists), {/Symbol m}/{/Symbol b} = " << fmt(ratios[i])
+       << "', '' index " << blocks[i] << " u 1:2 w p pt 7 ps 1.1 lc rgb '" << colours[i]
+       << "' t 'exact solver, {/Symbol m}/{/Symbol b} = " << fmt(ratios[i]) << "'";
   gp << "\nunset logscale y\nset title 'Den Hartog boundary: stops above'\nset ylabel "
         "'{/Symbol m}/{/Symbol b}'\nplot "
      << f << " index " << ib << " u 1:2 w l lw 2 t 'boundary', '' index " << ip
      << " u 1:($3 > 0 ? $2 : NaN) w p pt 7 t 'non-stop (checked)', '' index " << ip
-     << " u 1:($3 > 0 ? NaN : $2) w p pt 6 t 'with stops'\n";
+     << " u 1:($3 > 0 ? NaN : $2) w p pt 6 ps 1.3 t 'with stops'\n";
   render(res, "denhartog", gp.str(), 1300, 520,
          "Den Hartog: steady amplitude of the 1-D oscillator against Omega for mu/beta = 0.1, "
-         "0.3, 0.5 (exact solver points, closed form where it exists); right: Den Hartog's "
+         "0.3, 0.5 (exact solver points; the closed form as a curve on a fine grid, where it "
+         "exists); right: Den Hartog's "
          "boundary with the scanned points.");
   return res.finish();
 }

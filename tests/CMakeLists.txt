@@ -62,6 +62,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
 endif()
 add_subdirectory(cli/sweep) # `coulomb2d sweep`, `coulomb2d-mpi sweep` (issue 16)
 add_subdirectory(cli/continue) # `coulomb2d continue` (issue 16)
+add_subdirectory(cli/plot) # `coulomb2d run --plot`
 add_subdirectory(package) # install into a temporary prefix, build examples/cpp against it
 if(TARGET coulomb2d_python)
   add_subdirectory(python) # pytest of the Python module

@@ -9,9 +9,11 @@
 #include <iostream>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "alpha_points.hpp"
+#include "coulomb2d/input_force.hpp"
 #include "coulomb2d/output.hpp"
 #include "coulomb2d/outputs/run_program.hpp"
 #include "coulomb2d/scene_file.hpp"
@@ -410,12 +412,16 @@ void DataFile::write() const {
   if (!f) throw std::runtime_error("cannot write " + file_.string());
 }
 
-bool render(Results& res, const std::string& stem, const std::string& body, int width, int height,
-            const std::string& caption) {
-  const fs::path gp = res.out() / (stem + ".gp");
+std::string render_gnuplot(const fs::path& out, const std::string& stem, const std::string& body,
+                           int width, int height, const std::string& caption) {
+  const fs::path gp = out / (stem + ".gp");
   {
     std::ofstream f(gp);
-    f << "# " << caption << "\n# Re-render: cd to this folder and run `gnuplot " << stem
+    // The caption is a comment: no line break of it may start a command.
+    std::string comment = caption;
+    for (char& c : comment)
+      if (c == '\n' || c == '\r') c = ' ';
+    f << "# " << comment << "\n# Re-render: cd to this folder and run `gnuplot " << stem
       << ".gp` (the data are in the .dat files beside it).\n"
       << "set encoding utf8\n";
     f << "set terminal pngcairo size " << width << "," << height
@@ -424,36 +430,80 @@ bool render(Results& res, const std::string& stem, const std::string& body, int 
     f << "reset\nset terminal svg size " << width << "," << height
       << " enhanced font 'Sans,9' background '#ffffff'\nset output '" << stem << ".svg'\n"
       << body << "\nunset multiplot\nset output\n";
+    f.flush();
+    if (!f) return "cannot write " + gp.string();
   }
   // gnuplot runs in the output folder with the script's own name as its one argument, started
   // with an argument vector: no shell, so no byte of the folder's path (a quote in O'Brien/fig6,
   // a `'; touch x; '`) is ever interpreted.
-  const fs::path log = res.out() / (stem + ".gnuplot.log");
-  const outputs::ProgramResult r = outputs::run_program({"gnuplot", stem + ".gp"}, res.out(), log);
+  const fs::path log = out / (stem + ".gnuplot.log");
+  const outputs::ProgramResult r = outputs::run_program({"gnuplot", stem + ".gp"}, out, log);
   std::string why = r.ok() ? "" : r.error;
   std::error_code ec;
   for (const char* ext : {".png", ".svg"})
-    if (why.empty() && !(fs::file_size(res.out() / (stem + ext), ec) > 0 && !ec))
+    if (why.empty() && !(fs::file_size(out / (stem + ext), ec) > 0 && !ec))
       why = "gnuplot wrote no " + stem + ext;
+  if (why.empty() && fs::file_size(log, ec) == 0 && !ec) fs::remove(log, ec);
+  return why;
+}
+
+bool render(Results& res, const std::string& stem, const std::string& body, int width, int height,
+            const std::string& caption) {
+  const std::string why = render_gnuplot(res.out(), stem, body, width, height, caption);
   if (!why.empty()) {
     // Loudly: a failed check (the exit code says so), not just a note.
     res.check_true(stem + "_figure_drawn", false, Kind::quantitative,
                    "gnuplot could not draw " + stem + ": " + why + " (see " + stem +
                        ".gnuplot.log)");
-    std::cerr << "error: gnuplot could not draw " << stem << ": " << why << " (see "
-              << log.filename().string() << ")\n";
+    std::cerr << "error: gnuplot could not draw " << stem << ": " << why << " (see " << stem
+              << ".gnuplot.log)\n";
     return false;
   }
-  if (fs::file_size(log, ec) == 0 && !ec) fs::remove(log, ec);
   res.figure(stem + ".png", stem + ".svg", caption);
   return true;
+}
+
+std::string gnuplot_text(std::string_view text) {
+  // Single quotes: gnuplot processes no backslash escape in them, and '' is a quote. A control
+  // character (a line break would end the command) becomes a space; bytes that are not UTF-8
+  // become U+FFFD (the SVG must stay valid XML).
+  std::string s = "'";
+  for (char c : valid_utf8(text)) {
+    if (c == '\'')
+      s += "''";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      s += ' ';
+    else
+      s += c;
+  }
+  return s + "'";
+}
+
+int samples_block(DataFile& d, const Run& r, const std::string& name) {
+  const int idx =
+      d.block(name + " (" + r.sol.solver + ", the run's samples in the window)",
+              "t x y vx vy F_mu_x F_mu_y |F_mu| theta F_in_x F_in_y forcing_x forcing_y speed");
+  const Interval w = plot_window(r);
+  for (const Sample& s : r.sol.samples) {
+    if (!(s.t >= w.begin && s.t <= w.end)) continue;
+    const Vec2 F = r.scene.forcing.value(s.t), q = position(s.state), v = velocity(s.state);
+    const Vec2 Fin = input_force(r.scene.system, F, q, v);
+    d.row({s.t, q.x, q.y, v.x, v.y, s.friction.x, s.friction.y, norm(s.friction), s.theta, Fin.x,
+           Fin.y, F.x, F.y, norm(v)});
+  }
+  return idx;
+}
+
+Interval plot_window(const Run& r) {
+  if (r.an.window_kind != WindowKind::none) return r.an.window;
+  return {r.sol.t_begin, r.sol.t_end}; // a run that did not finish: what it stored
 }
 
 int trajectory_block(DataFile& d, const Run& r, const std::string& name, int n) {
   const int idx =
       d.block(name + " (" + r.sol.solver + ", last period)",
               "t x y vx vy F_mu_x F_mu_y |F_mu| theta F_in_x F_in_y forcing_x forcing_y speed");
-  const Interval w = r.an.window;
+  const Interval w = plot_window(r);
   for (int j = 0; j <= n; ++j) {
     const double t = w.begin + w.length() * j / n;
     const State s = interpolate(r.sol, t);
@@ -559,20 +609,50 @@ std::vector<double> column(const json& rows, const std::string& key) {
 }
 } // namespace
 
+namespace {
+// The smallest positive error anywhere in the study, for the floor of the log axes.
+double smallest_error(const json& j) {
+  double m = std::numeric_limits<double>::infinity();
+  if (j.is_object())
+    for (auto& [k, v] : j.items()) {
+      if (v.is_number() && k.rfind("err", 0) == 0 && v.get<double>() > 0)
+        m = std::min(m, v.get<double>());
+      else if (v.is_structured())
+        m = std::min(m, smallest_error(v));
+    }
+  else if (j.is_array())
+    for (const auto& v : j) m = std::min(m, smallest_error(v));
+  return m;
+}
+} // namespace
+
 json convergence_figures(Results& res, const std::string& stem, const json& c) {
   DataFile d(res.out() / (stem + ".dat"));
+  // A zero error has no place on a log axis: it is drawn as a cross at the axis floor (a decade
+  // below the smallest positive error of the study), with a key entry that says so, never
+  // dropped. The floor column of y is y's column + ys.size() + 1 (after `seconds`).
+  const double smallest = smallest_error(c);
+  const double floor =
+      std::isfinite(smallest) ? std::pow(10.0, std::floor(std::log10(smallest)) - 1) : 1e-16;
+  std::set<std::pair<int, int>> zeros; // (block, column) with an error exactly 0
   auto put = [&](const std::string& name, const json& rows, const std::string& x,
                  const std::vector<std::string>& ys) {
     std::string cols = x;
     for (const auto& y : ys) cols += " " + y;
-    const int i = d.block(name, cols + " seconds");
+    cols += " seconds";
+    for (const auto& y : ys) cols += " " + y + "_is_0_at_floor";
+    const int i = d.block(name, cols);
     for (const auto& r : rows) {
-      std::vector<double> row{r[x].get<double>()};
-      for (const auto& y : ys) {
+      std::vector<double> row{r[x].get<double>()}, zero;
+      for (std::size_t k = 0; k < ys.size(); ++k) {
+        const auto& y = ys[k];
         const double v = r.contains(y) && r[y].is_number() ? r[y].get<double>() : nan;
-        row.push_back(v > 0 ? v : nan); // a zero error has no place on a log axis
+        row.push_back(v > 0 ? v : nan);
+        zero.push_back(v == 0 ? floor : nan);
+        if (v == 0) zeros.insert({i, static_cast<int>(k) + 2});
       }
       row.push_back(r["seconds"].get<double>());
+      row.insert(row.end(), zero.begin(), zero.end());
       d.row(row);
     }
     return i;
@@ -606,36 +686,58 @@ json convergence_figures(Results& res, const std::string& stem, const json& c) {
     const auto& ord = c.value("orders", json::object());
     return ord.contains(key) && ord[key].is_number() ? fmt(ord[key].get<double>(), 3) : "nan";
   };
+  // The zero markers of a block's column y (x column `xc`; ys = the block's error columns).
+  auto zero = [&](int block, int y, int n_ys, const std::string& what, int xc = 1) {
+    if (!zeros.count({block, y})) return std::string();
+    return ", '' index " + std::to_string(block) + " u " + std::to_string(xc) + ":" +
+           std::to_string(y + n_ys + 1) + " w p pt 2 ps 2 lw 2 t '" + what +
+           ": error exactly 0 (drawn at " + fmt(floor, 2) + ")'";
+  };
+  const json refs = c.value("reference_solvers", json::object());
+  auto ref = [&](const char* model) { return gnuplot_text(refs.value(model, std::string(model))); };
   std::ostringstream gp;
   gp << "set multiplot layout 2,2 title 'Convergence study: " << stem.substr(0, stem.find('_'))
      << "' noenhanced\n"
      << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\n"
-     << "set key bottom left font ',8'\n"
+     << "set key outside below font ',8' maxrows 3\n"
      << "set title 'Xia against the exact law as {/Symbol a} grows'\nset xlabel '{/Symbol a}'\n"
-     << "set ylabel 'max(|{/Symbol D}max|x||, |{/Symbol D}max|y||) vs exact'\n"
+     << "set ylabel \"amplitude error vs the exact run:\\nmax(|{/Symbol D}max|x||, "
+        "|{/Symbol D}max|y||)\"\n"
      << "plot " << f << " index " << ia
      << " u 1:2 w lp pt 7 t 'per-component (converged)', '' index " << ia
      << " u 1:3 w p pt 6 ps 1.5 t 'per-component (integrator not converged)', '' index " << iai
      << " u 1:2 w lp pt 5 t 'isotropic (converged)', '' index " << iai
      << " u 1:3 w p pt 4 ps 1.5 t 'isotropic (not converged)', '' index " << ia
-     << " u 1:4 w lp dt 2 pt 9 t '|{/Symbol D} stick fraction| (per-comp.)'\n"
-     << "set ylabel '|state(t_{end}) - reference|'\n"
+     << " u 1:4 w lp dt 2 pt 9 t '|{/Symbol D} stick fraction| vs exact (per-comp.)'"
+     << zero(ia, 2, 4, "per-component") << zero(iai, 2, 4, "isotropic")
+     << zero(ia, 4, 4, "stick fraction")
+     << "\n"
+     // err_final_state: the 2-norm of (x, y, x', y') at t_end against the same model solved
+     // tightly (step_sweep).
+     << "set ylabel \"final-state error ||(x,y,x',y')(t_{end}) - reference||_2\\n(reference: "
+        "the same model, tight; key)\"\n"
      << "set title 'fixed step: final-state error vs dt'\nset xlabel 'dt'\n"
      << "plot " << f << " index " << ir << " u 1:2 w lp pt 7 t 'rk4 on xia (p=" << o("rk4_dt")
-     << ")', '' index " << im << " u 1:2 w lp pt 5 t 'moreau on exact (p=" << o("moreau_dt")
-     << ")'\n"
+     << ") vs '." << ref("xia") << ", '' index " << im
+     << " u 1:2 w lp pt 5 t 'moreau on exact (p=" << o("moreau_dt") << ") vs '." << ref("exact")
+     << zero(ir, 2, 2, "rk4") << zero(im, 2, 2, "moreau") << "\n"
      << "set title 'adaptive: final-state error vs rtol'\nset xlabel 'rtol'\n"
      << "plot " << f << " index " << id
-     << " u 1:2 w lp pt 7 t 'dopri5 on xia (p=" << o("dopri5_rtol") << ")', '' index " << ie
-     << " u 1:2 w lp pt 5 t 'event on exact (p=" << o("event_rtol") << ")'\n"
-     << "set title 'work-precision: error vs wall time'\nset xlabel 'seconds'\n"
+     << " u 1:2 w lp pt 7 t 'dopri5 on xia (p=" << o("dopri5_rtol") << ") vs '." << ref("xia")
+     << ", '' index " << ie << " u 1:2 w lp pt 5 t 'event on exact (p=" << o("event_rtol")
+     << ") vs '." << ref("exact") << zero(id, 2, 2, "dopri5") << zero(ie, 2, 2, "event") << "\n"
+     << "set title 'work-precision: final-state error vs wall time'\nset xlabel 'seconds'\n"
      << "set format x '%g'\n"
      << "plot " << f << " index " << ir << " u 4:2 w lp pt 7 t 'rk4', '' index " << im
      << " u 4:2 w lp pt 5 t 'moreau', '' index " << id << " u 4:2 w lp pt 9 t 'dopri5', '' index "
-     << ie << " u 4:2 w lp pt 11 t 'event'\n";
-  render(res, stem, gp.str(), 1100, 850,
-         "Convergence: Xia's model against the exact one as alpha grows; fixed-step and adaptive "
-         "methods against dt and rtol, with the fitted orders; work-precision.");
+     << ie << " u 4:2 w lp pt 11 t 'event'" << zero(ir, 2, 2, "rk4", 4)
+     << zero(im, 2, 2, "moreau", 4) << zero(id, 2, 2, "dopri5", 4) << zero(ie, 2, 2, "event", 4)
+     << "\n";
+  render(res, stem, gp.str(), 1100, 950,
+         "Convergence: Xia's model against the exact one as alpha grows (amplitude error); "
+         "fixed-step and adaptive methods against dt and rtol (the 2-norm of the final-state "
+         "error against the same model solved tightly), with the fitted orders; "
+         "work-precision. An error exactly 0 is a cross at the axis floor.");
   return json::array({{{"png", stem + ".png"}, {"svg", stem + ".svg"}, {"dat", d.name()}}});
 }
 

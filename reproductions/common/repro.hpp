@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "coulomb2d/analysis.hpp"
@@ -180,6 +181,15 @@ private:
 };
 
 /// Writes <out>/<stem>.gp that renders the gnuplot `body` to <stem>.png (pngcairo) and
+/// <stem>.svg and runs `gnuplot <stem>.gp` in `out` (no shell). Returns "" when both files were
+/// written, else why not (gnuplot's messages are kept in <stem>.gnuplot.log).
+std::string render_gnuplot(const fs::path& out, const std::string& stem, const std::string& body,
+                           int width, int height, const std::string& caption);
+/// A text as a gnuplot string literal that cannot end the command or run one: single-quoted,
+/// control characters as spaces, invalid UTF-8 as U+FFFD. For any text a user wrote (a title).
+std::string gnuplot_text(std::string_view text);
+
+/// Writes <out>/<stem>.gp that renders the gnuplot `body` to <stem>.png (pngcairo) and
 /// <stem>.svg, runs `gnuplot <stem>.gp` in <out>, and records the figure in the results.
 /// Returns false (and notes it) when gnuplot fails.
 bool render(Results&, const std::string& stem, const std::string& body, int width, int height,
@@ -189,6 +199,13 @@ bool render(Results&, const std::string& stem, const std::string& body, int widt
 /// block: t x y vx vy Fx Fy |F| theta Fin_x Fin_y forcing_x forcing_y speed.
 /// Friction comes from the model at the interpolated state.
 int trajectory_block(DataFile&, const Run&, const std::string& name, int n = 1500);
+
+/// The run's own samples in its plot window (plot_window), one row each, with the columns of
+/// trajectory_block; friction and theta as the solver recorded them, F_in from the state.
+int samples_block(DataFile&, const Run&, const std::string& name);
+/// The window a run's figures show: the analysis window (the last period; the whole run of a
+/// scene without a period), or for a run that did not finish what it stored.
+Interval plot_window(const Run&);
 
 /// The friction of the run's model at time t and state s (exact: mu_k v/|v| sliding, the input
 /// force clamped to mu_s at rest; Xia: xia_forces), and the friction direction angle (Eq. 14).

@@ -2,6 +2,7 @@
 #include "scene_runs.hpp"
 
 #include "coulomb2d/energy.hpp"
+#include "panels.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -221,50 +222,12 @@ json reading_comparison(const SceneRuns& s) {
 
 void scene_panels(Results& res, const SceneRuns& s, const std::string& stem,
                   const std::string& title, const std::string& caption) {
-  DataFile d(res.out() / (stem + ".dat"));
-  const int ie = trajectory_block(d, s.exact, "exact");
-  const int ix_ = trajectory_block(d, s.xia, "xia alpha " + fmt(s.alpha));
-  const int ii = trajectory_block(d, s.iso, "xia-isotropic alpha " + fmt(s.alpha));
-  const int ic = d.block("limit circle mu_s", "Fx Fy");
-  const double mu_s = s.exact.scene.system.mu_s;
-  for (int j = 0; j <= 360; ++j) {
-    const double a = 2 * std::numbers::pi * j / 360;
-    d.row({mu_s * std::cos(a), mu_s * std::sin(a)});
-  }
-  d.write();
-  const std::string f = "'" + d.name() + "'";
-  std::ostringstream gp;
-  auto plot3 = [&](const std::string& cols, const std::string& style = "l") {
-    gp << "plot " << f << " index " << ie << " u " << cols << " w " << style
-       << " lw 2 lc rgb 'black' t 'exact', '' index " << ix_ << " u " << cols << " w " << style
-       << " lw 1.5 dt 2 lc rgb '#d62728' t 'Xia {/Symbol a}=" << fmt(s.alpha) << "', '' index "
-       << ii << " u " << cols << " w " << style
-       << " lw 1.5 dt 3 lc rgb '#1f77b4' t 'Xia isotropic'";
-  };
-  gp << "set multiplot layout 2,4 title \"" << title << "\"\n"
-     << "set grid\nset key top right font ',7' opaque\nset xlabel 't'\n";
-  gp << "set title 'displacement x(t)'\nset ylabel 'x'\n";
-  plot3("1:2");
-  gp << "\nset title 'displacement y(t)'\nset ylabel 'y'\n";
-  plot3("1:3");
-  gp << "\nset title 'phase diagram (x, dx/dt)'\nset xlabel 'x'\nset ylabel 'dx/dt'\n";
-  plot3("2:4");
-  gp << "\nset title 'phase diagram (y, dy/dt)'\nset xlabel 'y'\nset ylabel 'dy/dt'\n";
-  plot3("3:5");
-  gp << "\nset title 'orbit y against x'\nset xlabel 'x'\nset ylabel 'y'\nset size ratio -1\n";
-  plot3("2:3");
-  gp << "\nset title 'friction locus and limit circle {/Symbol m}_s'\nset xlabel "
-        "'F_{{/Symbol m}x}'\nset ylabel 'F_{{/Symbol m}y}'\n";
-  plot3("6:7", "p pt 7 ps 0.3");
-  gp << ", " << f << " index " << ic << " u 1:2 w l dt 4 lc rgb 'gray40' t 'limit {/Symbol m}_s'\n"
-     << "set size noratio\nset title 'friction direction angle {/Symbol q}(t)'\nset xlabel 't'\n"
-     << "set ylabel '{/Symbol q} [rad]'\nset yrange [-3.3:3.3]\n";
-  plot3("1:9", "p pt 7 ps 0.25");
-  gp << "\nset yrange [*:*]\nset title '|F_{/Symbol m}|(t) and the limit {/Symbol m}_s'\n"
-     << "set ylabel '|F_{/Symbol m}|'\n";
-  plot3("1:8");
-  gp << ", " << mu_s << " w l dt 4 lc rgb 'gray40' t '{/Symbol m}_s'\n";
-  render(res, stem, gp.str(), 1800, 850, caption);
+  // The exact law is the reference: drawn on top of Xia's models (panels.hpp).
+  scene_panels(res,
+               {{&s.xia, "Xia {/Symbol a}=" + fmt(s.alpha) + " (stops thresholded)", false},
+                {&s.iso, "Xia isotropic {/Symbol a}=" + fmt(s.alpha), false},
+                {&s.exact, "exact law (" + s.exact.sol.solver + ")", true}},
+               stem, title, caption);
 }
 
 } // namespace coulomb2d::repro
