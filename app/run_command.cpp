@@ -23,6 +23,7 @@
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/solve.hpp"
 #include "coulomb2d/trajectory_writer.hpp"
+#include "plot_run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,6 +37,7 @@ struct RunArgs {
   std::optional<double> alpha, dt, rtol, atol, periods, duration;
   std::optional<double> sample_dt; // --sample-dt: trajectory.csv on the grid t = k H
   std::optional<std::string> out;  // set (possibly to "") when --out was given
+  std::optional<std::string> plot; // --plot DIR: the panels of every --model (plot_run.hpp)
   bool json = false;
   std::map<std::string, std::string> given; // the numbers as typed, by flag, for messages
 };
@@ -140,8 +142,26 @@ int run(const RunArgs& a) {
     return bad("--sample-dt = " +
                (a.given.count("--sample-dt") ? a.given.at("--sample-dt") : std::string("?")) +
                ": must be a finite number > 0 (the spacing of trajectory.csv's rows)");
-  Scene scene;
-  if (const int rc = load_scene(a, scene); rc != 0) return rc;
+  // --plot: --model may be a list; the first model is the run the summary describes, each
+  // other one a run of the same scene with that model (plot_run.hpp).
+  std::vector<std::string> plot_models_list{a.model};
+  if (a.plot) {
+    std::string why;
+    const auto m = plot_models(a.model, why);
+    if (!m) return bad(why);
+    plot_models_list = *m;
+    if (a.plot->empty()) return bad("--plot \"\": an empty path; give the folder to draw into");
+    std::error_code ec;
+    if (a.out && fs::weakly_canonical(*a.out, ec) == fs::weakly_canonical(*a.plot, ec))
+      return bad("--plot " + *a.plot + ": the same folder as --out; give two folders");
+  }
+  std::vector<Scene> scenes(plot_models_list.size());
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    RunArgs b = a;
+    b.model = plot_models_list[i];
+    if (const int rc = load_scene(b, scenes[i]); rc != 0) return rc;
+  }
+  const Scene& scene = scenes.front();
 
   // Only the last two periods are stored (the analysis needs one and the residual); with --out
   // the whole trajectory streams to trajectory.csv as it is computed. A run past the limits of
@@ -151,6 +171,9 @@ int run(const RunArgs& a) {
   if (const auto why =
           check_run_budget(scene, {options.record_from, a.out.has_value(), a.sample_dt}))
     return bad(a.scene + ": " + *why);
+  for (std::size_t i = 1; i < scenes.size(); ++i)
+    if (const auto why = check_run_budget(scenes[i], {summary_record_from(scenes[i]), false, {}}))
+      return bad(a.scene + " (--model " + plot_models_list[i] + "): " + *why);
 
   // The output folder is checked, and its staging folder made, before the run starts.
   std::unique_ptr<outputs::StagedFolder> out;
@@ -159,6 +182,14 @@ int run(const RunArgs& a) {
       out = std::make_unique<outputs::StagedFolder>(*a.out, run_output_rules());
     } catch (const outputs::OutputError& e) {
       return bad("--out " + std::string(e.what()));
+    }
+  }
+  std::unique_ptr<outputs::StagedFolder> plot;
+  if (a.plot) {
+    try {
+      plot = std::make_unique<outputs::StagedFolder>(*a.plot, plot_folder_rules());
+    } catch (const outputs::OutputError& e) {
+      return bad("--plot " + std::string(e.what()));
     }
   }
 
@@ -197,11 +228,38 @@ int run(const RunArgs& a) {
       return 3;
     }
   }
-  if (a.json)
+  bool ok = sol.ok();
+  std::vector<repro::Run> runs;
+  if (plot) {
+    runs.push_back({"", scene, sol, an, 0.0});
+    for (std::size_t i = 1; i < scenes.size(); ++i) {
+      SolveOptions o;
+      o.record_from = summary_record_from(scenes[i]);
+      Solution s = solve(scenes[i], o);
+      Analysis n = analyse(scenes[i], s);
+      ok = ok && s.ok();
+      runs.push_back({"", scenes[i], std::move(s), std::move(n), 0.0});
+    }
+    std::string why;
+    try {
+      why = write_plot(plot->path(), a.scene, runs);
+      if (why.empty()) plot->commit();
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    if (!why.empty()) {
+      std::cerr << "error: --plot " << *a.plot << ": the figure could not be drawn: " << why
+                << " (nothing was written; an earlier plot is kept)\n";
+      ok = false;
+    }
+  }
+  if (a.json) // one object: the first model's summary (the others: DIR/summary_<model>.json)
     std::cout << summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   else
-    print_human(scene, sol, an);
-  return sol.ok() ? 0 : 1;
+    for (std::size_t i = 0; i < std::max<std::size_t>(1, runs.size()); ++i)
+      print_human(runs.empty() ? scene : runs[i].scene, runs.empty() ? sol : runs[i].sol,
+                  runs.empty() ? an : runs[i].an);
+  return ok ? 0 : 1;
 }
 
 } // namespace
@@ -210,7 +268,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Simulate a scene file and summarise the last period");
   cmd->add_option("scene", a->scene, "Scene file (TOML; keys: docs/scene-files.md)")->required();
-  cmd->add_option("--model", a->model, "Override run.model: xia | xia-isotropic | exact | moreau");
+  cmd->add_option(
+      "--model", a->model,
+      "Override run.model: xia | xia-isotropic | exact | moreau (with --plot a comma list)");
   cmd->add_option("--method", a->method,
                   "Override run.method: auto | dopri5 | rk4 | rosenbrock4 | event | moreau");
   std::vector<std::pair<std::string, CLI::Option*>> numbers{
@@ -226,6 +286,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", a->out,
                   "Write trajectory.csv (streamed as the run computes it) and summary.json into "
                   "this folder (replaced whole: docs/outputs.md, docs/run.md)");
+  cmd->add_option("--plot", a->plot,
+                  "Draw the scene's panels (displacements, phase diagrams, orbit, friction locus, "
+                  "theta, |F_mu|) into this folder as PNG, SVG, .dat and .gp; with --model "
+                  "M,M2,... one run per model (docs/run.md, Plots)");
   numbers.push_back(
       {"--sample-dt",
        cmd->add_option("--sample-dt", a->sample_dt,
