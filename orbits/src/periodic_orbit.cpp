@@ -171,8 +171,21 @@ private:
     if (!r.ok) return fail("the period map: " + r.message);
     double res = norm4(minus(r.state, s));
     int it = 0;
+    // Divergence guard: where no periodic orbit exists (undamped resonance: the amplitude grows by
+    // a fixed amount per cycle, so P(s) - s tends to a constant), Newton's iterates run away until
+    // the relative tolerance rtol (1 + |s|) accepts the constant drift as a residual. An iterate
+    // more than 1e3 times the start's size is therefore called a divergence, not an orbit.
+    const double start_size = 1.0 + norm4(s);
     bool converged = res <= tolerance(s);
     while (!converged && it < o_.max_iterations) {
+      if (1.0 + norm4(s) > 1e3 * start_size) {
+        out_.newton_iterations = it;
+        out_.residual = res;
+        return finish(s, r, false,
+                      "Newton diverged: |s| grew from " + std::to_string(start_size - 1.0) +
+                          " to " + std::to_string(norm4(s)) +
+                          " (more than 1e3 times its start); no periodic orbit was found");
+      }
       ++it;
       const Eigen::Matrix4d M = U.jacobian(r);
       const Eigen::Vector4d F = U.pack(r.state) - U.pack(s);
@@ -212,7 +225,7 @@ private:
         r = std::move(r1);
         res = res1;
       }
-      converged = res <= tolerance(s);
+      converged = res <= tolerance(s) && 1.0 + norm4(s) <= 1e3 * start_size;
     }
     out_.newton_iterations = it;
     out_.residual = res;
@@ -416,7 +429,17 @@ private:
 } // namespace
 
 PeriodicOrbit periodic_orbit(const Scene& scene, const OrbitOptions& options) {
-  return OrbitSolver(scene, options).run();
+  try {
+    return OrbitSolver(scene, options).run();
+  } catch (const SceneError& e) {
+    // A run refused its scene: for a valid scene, a state Newton produced (an iterate past the
+    // solver's bounds); the orbit was not found, and the header promises no throw.
+    PeriodicOrbit failed;
+    failed.status = OrbitStatus::failed;
+    failed.converged = false;
+    failed.message = std::string("a run refused its scene or state: ") + e.what();
+    return failed;
+  }
 }
 
 } // namespace coulomb2d::orbits

@@ -89,12 +89,14 @@ model = "exact"
                               "\"system.mu_k\"\nvalues = [0.1]\n",
                               d.dir() / "s.toml");
   const PointResult p = evaluate(s, s.values(0));
-  EXPECT_EQ(p.status, "failed");
-  EXPECT_NE(p.message.find("the orbit solver diverged"), std::string::npos) << p.message;
+  // periodic_orbit's divergence guard (orbits/src/periodic_orbit.cpp) stops Newton's runaway
+  // iterates and says so: not converged, never an orbit
+  EXPECT_EQ(p.status, "not_converged");
+  EXPECT_NE(p.message.find("Newton diverged"), std::string::npos) << p.message;
   EXPECT_EQ(regime(p), regime_failed);
   const Row row = evaluate_row(s, 0);
-  EXPECT_NE(row.json.find("\"status\":\"failed\""), std::string::npos) << row.json;
-  EXPECT_NE(row.json.find("\"spectral_radius\":null"), std::string::npos) << row.json;
+  EXPECT_NE(row.json.find("\"status\":\"not_converged\""), std::string::npos) << row.json;
+  EXPECT_NE(row.json.find("\"converged\":false"), std::string::npos) << row.json;
 }
 
 } // namespace
