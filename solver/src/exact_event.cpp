@@ -122,10 +122,9 @@ std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu
   // quadratic (plus the harmonic part, none in a scene file): its samples at the piece's ends
   // and the check of a local maximum between them find any crossing; a cubic piece is sampled
   // at least 8 times (g of degree 6 there).
-  const bool cubic = (forcing.x.series() && forcing.x.series()->interpolation() ==
-                                                Series::Interpolation::cubic) ||
-                     (forcing.y.series() &&
-                      forcing.y.series()->interpolation() == Series::Interpolation::cubic);
+  const bool cubic =
+      (forcing.x.series() && forcing.x.series()->interpolation() == Series::Interpolation::cubic) ||
+      (forcing.y.series() && forcing.y.series()->interpolation() == Series::Interpolation::cubic);
   for (double a = t0; a < t1;) {
     const double b = std::min(forcing.next_breakpoint(a), t1);
     const double hp = cubic ? std::min(h, (b - a) / 8.0) : h;
@@ -435,6 +434,76 @@ struct ApproachJacobian {
   }
 };
 
+/// The slide with the velocity in polar form, p = (x, y, s, theta), v = s (cos theta, sin theta)
+/// (theta the friction direction angle): Eqs. (10)-(11) with F_mu = mu_k e, e = (cos theta,
+/// sin theta), e_perp = (-sin theta, cos theta), are
+///   q' = s e,  s' = F_in.e - mu_k,  theta' = F_in.e_perp / s,
+/// the law itself for s > 0 (and, for s < 0 within a step, the slide continued with the friction
+/// it had, as SlipSystem's sgn(v.v_ref)). For the stiff slides (radau5.hpp) away from rest and
+/// from a stop. Why: in (x, y, vx, vy) the friction's Jacobian -mu_k (I - e e^T)/|v| turns with
+/// e, and Radau's simplified Newton iteration uses one Jacobian for its three stages: along a
+/// slide that turns at the rate w, a step h sees e turn by ~ w h between the stages, and the
+/// iteration contracts by ~ h (w h)^2 mu_k/|v| (the turned Jacobian maps an error across e into
+/// one along e, amplified by h mu_k/|v| there, and back by w h), i.e. the steps are held to
+/// ~ (|v|/(mu_k w^2))^(1/3) by the iteration, not by the error (measured: contraction 0.14 at
+/// h = 3.5e-3, divergence at 7e-3 on the circle of radius 2.9e-8, where that bound is 3.4e-3;
+/// 1.4 rejected steps per accepted one). In polar form the stiff mode is theta itself,
+/// d theta'/d theta = -F_in.e/s - e_perp.Xi e_perp, and the Jacobian no longer turns with e.
+struct PolarSlipSystem {
+  const Scene* scene;
+  std::int64_t* calls;
+  void operator()(const State& p, State& dp, double t) const {
+    ++*calls;
+    const double s = p[2], c = std::cos(p[3]), sn = std::sin(p[3]);
+    const Vec2 e{c, sn}, ep{-sn, c};
+    const Vec2 F_in =
+        exact::input_force(scene->system, scene->forcing.value(t), {p[0], p[1]}, s * e);
+    dp = {s * c, s * sn, dot(F_in, e) - scene->system.mu_k, dot(F_in, ep) / s};
+  }
+};
+
+/// The Jacobian of PolarSlipSystem (F_in = F - q - Xi s e; Xi = diag(xi_x, xi_y)).
+struct PolarSlipJacobian {
+  const PolarSlipSystem* f;
+  void operator()(const State& p, double t, double /*h*/, const State& /*dp*/,
+                  detail::Mat4& J) const {
+    const System& sy = f->scene->system;
+    const double s = p[2], c = std::cos(p[3]), sn = std::sin(p[3]);
+    const Vec2 e{c, sn}, ep{-sn, c};
+    const Vec2 F_in = exact::input_force(sy, f->scene->forcing.value(t), {p[0], p[1]}, s * e);
+    const double fe = dot(F_in, e), fp = dot(F_in, ep);
+    const double xee = sy.xi_x * c * c + sy.xi_y * sn * sn; // e.Xi e
+    const double xpp = sy.xi_x * sn * sn + sy.xi_y * c * c; // e_perp.Xi e_perp
+    const double xpe = (sy.xi_y - sy.xi_x) * c * sn;        // e_perp.Xi e
+    J = {};
+    J[0][2] = c;
+    J[0][3] = -s * sn;
+    J[1][2] = sn;
+    J[1][3] = s * c;
+    J[2][0] = -c;
+    J[2][1] = -sn;
+    J[2][2] = -xee;
+    J[2][3] = fp - s * xpe;
+    J[3][0] = sn / s;
+    J[3][1] = -c / s;
+    J[3][2] = -xpe / s - fp / (s * s);
+    J[3][3] = -xpp - fe / s;
+  }
+};
+
+/// (x, y, vx, vy) <-> (x, y, s, theta), and a Cartesian derivative a = f(x) in polar form
+/// (v' = s' e + s theta' e_perp).
+State to_polar(const State& x) {
+  return {x[0], x[1], std::hypot(x[2], x[3]), std::atan2(x[3], x[2])};
+}
+State from_polar(const State& p) {
+  return {p[0], p[1], p[2] * std::cos(p[3]), p[2] * std::sin(p[3])};
+}
+State rate_to_polar(const State& p, const State& a) {
+  const Vec2 e{std::cos(p[3]), std::sin(p[3])}, ep{-e.y, e.x}, dv{a[2], a[3]};
+  return {a[0], a[1], dot(dv, e), dot(dv, ep) / p[2]};
+}
+
 bool finite(const State& s) {
   return std::all_of(s.begin(), s.end(), [](double a) { return std::isfinite(a); });
 }
@@ -633,12 +702,31 @@ private:
     detail::RadauStats out_stats;
     detail::Radau5<decltype(out_rhs), decltype(out_jac)> out_radau(out_rhs, out_jac, rtol_, atol_,
                                                                    out_stats);
+    // The stiff steps away from rest and from a stop in polar form (PolarSlipSystem), with their
+    // own output copy.
+    PolarSlipSystem psys{&sc, &sol_.stats.rhs_calls};
+    const auto prhs = [&psys](const State& y, State& dy, double tt) { psys(y, dy, tt); };
+    const auto pjac = [&psys](const State& y, double tt, double h, const State& dy,
+                              detail::Mat4& J) { PolarSlipJacobian{&psys}(y, tt, h, dy, J); };
+    detail::Radau5<decltype(prhs), decltype(pjac)> pradau(prhs, pjac, rtol_, atol_, radau_stats);
+    PolarSlipSystem out_psys{&sc, &sol_.stats.output_calls};
+    const auto out_prhs = [&out_psys](const State& y, State& dy, double tt) {
+      out_psys(y, dy, tt);
+    };
+    const auto out_pjac = [&out_psys](const State& y, double tt, double h, const State& dy,
+                                      detail::Mat4& J) {
+      PolarSlipJacobian{&out_psys}(y, tt, h, dy, J);
+    };
+    detail::Radau5<decltype(out_prhs), decltype(out_pjac)> out_pradau(out_prhs, out_pjac, rtol_,
+                                                                      atol_, out_stats);
+    bool last_polar = false; // the last accepted step was a polar Radau step
     bool last_stiff = false; // the last accepted step was a Radau step
     int tail_rejects = 0;    // rejected Radau steps of the approach tail
     bool unfreeze = false;   // the last straight step left the line: the next one is not
     Vec2 line{};             // the direction of the last straight step (zero: none)
     v_peak_ = norm(velocity(x));
     while (t < t_end_) {
+      on_force_line(t, x);
       const Vec2 v0 = velocity(x);
       const double sp = norm(v0);
       v_peak_ = std::max(v_peak_, sp);
@@ -698,9 +786,20 @@ private:
       // (A switch with hysteresis was tried twice: explicit steps handing over at mu_k dt > 0.4 |v|
       // cycled between rejected steps of both kinds; Radau kept while mu_k dt > 0.1 |v| (after
       // the growth cap) took 9 ... 50 % fewer f calls but no less time, its calls being dearer.)
+      // Not stiff only where the step will be a straight one (line_holds, below): v along F_in
+      // is not enough. With F_in turning the step is not straight, the perpendicular mode is
+      // there, and an explicit step of mu_k dt >> |v| was rejected down to dt = 2.4e-13 and then
+      // accepted with |v| 3.6e-16 -> 4e-14 (step_underflow next, at t = 42.389 after a breakaway
+      // at max |F| = mu_s (1 + 2e-6) under the nearly rotating force of map_elliptic).
+      const Vec2 dF_in = dF - v0 - Vec2{sc.system.xi_x * acc.x, sc.system.xi_y * acc.y};
+      const bool line_holds =
+          straight_now &&
+          std::abs(cross(e, dF_in)) <=
+              straight * (norm(dF) + sp +
+                          std::max(sc.system.xi_x, sc.system.xi_y) * (norm(acc) + norm(F_now)));
       const bool stiff_step =
-          in_tail ||
-          (sp == 0.0 ? turning_start : !straight_now && sc.system.mu_k * dt > stiff * sp);
+          in_tail || (sp == 0.0 ? turning_start
+                                : !(line_holds && !unfreeze) && sc.system.mu_k * dt > stiff * sp);
       // A straight step: v along F_in and F_in not turning (to round-off) at the step start. Its
       // friction direction is held at e (the law itself while the motion stays on the line):
       // taken as v/|v|, the round-off across the line would be a perpendicular mode relaxing at
@@ -708,14 +807,7 @@ private:
       // just above mu_k: 25 rejected steps down to dt = 5e-13 from rest, then spurious
       // reversals 2.7e-9 apart). Checked at the step end: a step that left the line is redone
       // without it.
-      const Vec2 dF_in = dF - v0 - Vec2{sc.system.xi_x * acc.x, sc.system.xi_y * acc.y};
-      const bool straight_step =
-          !stiff_step && !unfreeze &&
-          (sp == 0.0 ? true
-                     : straight_now && std::abs(cross(e, dF_in)) <=
-                                           straight * (norm(dF) + sp +
-                                                       std::max(sc.system.xi_x, sc.system.xi_y) *
-                                                           (norm(acc) + norm(F_now))));
+      const bool straight_step = !stiff_step && !unfreeze && (sp == 0.0 || line_holds);
       if (!straight_step && (line.x != 0.0 || line.y != 0.0)) {
         sys.frozen = line = {};
         sys(x, a0, t); // (a0 of the law itself)
@@ -724,8 +816,27 @@ private:
       unfreeze = false;
       bool to_end = dt == t_end_ - t;
       odeint::controlled_step_result res;
+      // A stiff step in polar form (PolarSlipSystem) where the Cartesian one is held back by
+      // Radau's iteration, not by the error: its predicted contraction mu_k h^3 w^2/|v| (w =
+      // |F_in,perp|/|v|, the turning rate of e) above polar_contraction, on the slow motion
+      // (w at most polar_turn times the turning rate of F_in's line, w_F: not the relaxation of
+      // e onto F_in's line after a start, where w ~ 500 w_F on Fig. 6 and theta's steps fail),
+      // away from rest and the tail (theta' ~ 1/s: there the speed falls to 0), the speed
+      // falling within the step by at most half. Elsewhere the Cartesian steps as before: the
+      // paper's scenes take the same steps (Figs. 6 and 8 bit for bit).
+      const double w_turn = sp > 0.0 ? std::abs(cross(e, F_now)) / sp : 0.0;
+      const double w_F = std::abs(cross(F_now, dF_in)) / dot(F_now, F_now);
+      const bool polar = stiff_step && !in_tail && sp > stop_speed_limit() &&
+                         -sdot * dt < 0.5 * sp &&
+                         sc.system.mu_k * dt * dt * dt * w_turn * w_turn > polar_contraction * sp &&
+                         w_turn <= polar_turn * w_F;
       if (stiff_step) {
-        if (!last_stiff) radau.reset();
+        if (!last_stiff || polar != last_polar) {
+          if (polar)
+            pradau.reset();
+          else
+            radau.reset();
+        }
         // While the speed grows, at most growth_fraction |v|/(d|v|/dt) (the counterpart of the
         // tail's cap): the relaxation rate mu_k/|v| falls within the step, and one Jacobian
         // serves all stages.
@@ -734,14 +845,25 @@ private:
           to_end = false;
         }
         const double h = dt;
-        const bool ok = radau.try_step(x, t, a0, x1, h, dt); // a0 = f(x, t)
+        bool ok;
+        if (polar) {
+          const State p = to_polar(x);
+          State p1;
+          ok = pradau.try_step(p, t, rate_to_polar(p, a0), p1, h, dt); // (a0 = f(x, t))
+          if (ok) x1 = from_polar(p1);
+        } else {
+          ok = radau.try_step(x, t, a0, x1, h, dt); // a0 = f(x, t)
+        }
         if (ok) t1 = t + h;
         res = ok ? odeint::success : odeint::fail;
         if (diag_ && ok) ++(in_tail ? diag_->tail_steps : diag_->stiff_steps);
       } else {
         res = stepper.try_step(sys, x, a0, t1, x1, dt); // a0 = f(x, t): rkf78's first stage
       }
-      if (res == odeint::success) last_stiff = stiff_step;
+      if (res == odeint::success) {
+        last_stiff = stiff_step;
+        last_polar = polar;
+      }
       if (res == odeint::fail) {
         if (in_tail) ++tail_rejects;
         ++sol_.stats.rejected;
@@ -814,6 +936,11 @@ private:
           State y;
           if (!stiff_step) {
             single.do_step(out_sys, x, a0, t, y, tk - t); // a0 = f(x, t)
+          } else if (polar) {
+            const State p = to_polar(x);
+            State py;
+            if (!output_radau_step(out_pradau, p, t, rate_to_polar(p, a0), tk, py)) continue;
+            y = from_polar(py);
           } else if (!output_radau_step(out_radau, x, t, a0, tk, y)) {
             continue; // (no converged step to tk: this grid time has no sample)
           }
@@ -880,8 +1007,45 @@ private:
     const double m = sy.mu_k - norm(F_in) - 2.0 * std::max(sy.xi_x, sy.xi_y) * s;
     if (!(m > 0.0)) return false;
     const double tau_z = 2.0 * s / m;
-    const double D = norm(scene_.forcing.rate(t)) + s + 0.5 * curvature_bound_ * tau_z;
+    const Vec2 dF = scene_.forcing.rate(t);
+    const double Fp = norm(dF), K = curvature_bound_;
+    double D = Fp + s + 0.5 * K * tau_z;
+    // Sharper near a maximum of |F - q| (the breakaway threshold: F_in turns, its magnitude
+    // barely changes): with G = F - q(t), |F_in(t')| <= |G(t')| + s tau + xi s and |G(t)| <=
+    // |F_in(t)| + xi s, and |G(t')| - |G(t)| <= r tau + c tau^2/2 with r = G.F'/|G| and c =
+    // (|F'| + K tau)^2/|G|_min + K (d^2|G|/dt^2 = (|G'|^2 - (G.G'/|G|)^2)/|G| + G.G''/|G|),
+    // |G|_min >= |G| - |F'| tau - K tau^2/2: the same m', and D = max(r, 0) + s + c tau_z/2.
+    // A micro-slide at max |F| = mu_s (1 + 1e-9), mu_s = mu_k (dphi 0.2838, mu/beta 1.4 of
+    // map_elliptic) peaks at |v| = 1.2e-15 and decelerates at 2e-10: D = |F'| ~ 0.4 never proved
+    // its stop (m^2 = 4e-20 against 2 D s = 1e-16), and the approach shrank its steps below the
+    // round-off of t; with r ~ -1e-5 the bound holds at |v| ~ 1e-16.
+    const Vec2 G = scene_.forcing.value(t) - position(x);
+    const double g = norm(G), g_lo = g - Fp * tau_z - 0.5 * K * tau_z * tau_z;
+    if (g_lo > 0.0) {
+      const double c = (Fp + K * tau_z) * (Fp + K * tau_z) / g_lo + K;
+      D = std::min(D, std::max(dot(G, dF) / g, 0.0) + s + 0.5 * c * tau_z);
+    }
     return m * m >= 2.0 * D * s && s * tau_z <= stop_error_;
+  }
+
+  // Below stop_speed_limit() (10 atol, or round-off of the slide's peak speed) the direction
+  // of v is noise of the integration (its velocity tolerance is atol, Radau's 0.2 rtol^0.8 atol
+  // /rtol: 50 atol at rtol 1e-12), while the law relaxes it onto F_in's line within |v|/mu_k.
+  // Where |F_in| > mu_k the speed then grows along F_in, whatever the noisy direction says:
+  // v is put on F_in's line with its speed kept (a change of at most 2 |v|, 20 atol). Without
+  // it, after a breakaway at max |F| = mu_s (1 + 1e-6), mu_s = mu_k (the rotating force at
+  // dphi = pi/2 - 2e-6, |v| ~ 1e-16, |F_in| - mu_k = 2.6e-11), the noise gave d|v|/dt = -2e-10
+  // ... -3e-3: the tail's steps (0.3 |v|/(-d|v|/dt)), or the stiff steps that reversed v, shrank
+  // below the round-off of t (step_underflow).
+  void on_force_line(double t, State& x) const {
+    const Vec2 v = velocity(x);
+    const double sp = norm(v);
+    if (!(sp > 0.0) || sp > stop_speed_limit()) return;
+    const Vec2 F_in = exact::input_force(scene_.system, scene_.forcing.value(t), position(x), v);
+    const double f = norm(F_in);
+    if (!(f > scene_.system.mu_k)) return;
+    x[ivx] = sp * F_in.x / f;
+    x[ivy] = sp * F_in.y / f;
   }
 
   // The end of a slide at an extrapolated stop from (x, t): the stop, or the end of the run
@@ -1038,6 +1202,14 @@ private:
   }
 
   static constexpr double approach_factor = 4.0;
+  // The polar stiff steps (slide(), PolarSlipSystem): where the Cartesian Radau iteration's
+  // predicted contraction exceeds 1, and w <= 10 w_F. Measured (f calls, 40 periods, 1 - mu =
+  // 1e-6 ... 1e-9 on the rotating force; the paper's scenes): with 1 and 2 or 10 the paper's
+  // scenes take the steps they took; with 0 (polar wherever else allowed) Fig. 6 rtol 1e-8
+  // 37 193 -> 43 588 and Fig. 8 rtol 1e-12 204 215 -> 212 642 (Fig. 7-left 70 626 -> 65 430),
+  // the circles within 10 % of 1.
+  static constexpr double polar_contraction = 1.0;
+  static constexpr double polar_turn = 10.0;
   static constexpr double sigma_stiff = 50.0;
   // The tail's Radau steps: at most 0.3 of the predicted time to the stop, so that the friction
   // relaxation rate mu_k/|v| changes within a step by at most 1/0.7 (its simplified Newton
