@@ -35,7 +35,8 @@ coulomb2d_test_folder(agreement coulomb2d::reference)
 coulomb2d_test_folder(outputs coulomb2d::outputs)
 coulomb2d_test_folder(independent coulomb2d::independent coulomb2d::reference)
 # Its larger random set (label slow, left out of CI).
-add_executable(independent_slow_tests independent/slow/random_agreement_test.cpp)
+add_executable(independent_slow_tests independent/slow/random_agreement_test.cpp
+                                      independent/slow/rotating_threshold_slow_test.cpp)
 target_link_libraries(independent_slow_tests PRIVATE coulomb2d::solver coulomb2d::independent
                       coulomb2d_warnings GTest::gtest_main)
 gtest_discover_tests(independent_slow_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "independent."
