@@ -22,6 +22,7 @@ namespace coulomb2d::repro {
 
 namespace {
 constexpr double Omega = 0.7, xi = 0.5;
+constexpr int max_steps = 2'000'000; // run.max_steps: see its assumption
 const double half_pi = std::numbers::pi / 2;
 } // namespace
 
@@ -36,13 +37,17 @@ int reproduce_map_elliptic(const ReproOptions& options) {
       "(dphi = pi/2); its edges and its rest boundary meet the closed forms to 1e-8.",
       options);
   const bool full = options.full;
-  res.assumption("run.max_steps", 100000,
-                 "About 3 times the most steps a grid point takes (34 169 at dphi 1.31, mu/beta "
-                 "1): a run that needs more fails, and the bisection of its edge stops there "
-                 "(unresolved) instead of waiting on it.",
-                 "Within ~1e-6 of the breakaway threshold (mu_s just below max |F|) the event "
-                 "solver creeps towards its first stop without end (issue 20, 'stick-slip at the "
-                 "breakaway threshold'): those edges stay unresolved until that is fixed.");
+  res.assumption("run.max_steps", max_steps,
+                 "About 3.5 times the most work a run of the map takes: the bisection of the "
+                 "dphi edge at mu/beta = 1 towards pi/2 (max |F| - mu_s = cos(dphi)/2 -> 0, "
+                 "micro-slides at speeds ~1e-9 in every half period) reaches dphi = pi/2 - "
+                 "9.8e-10 with 407 499 steps and 569 456 rejected steps (2.1 s); dphi = pi/2 - "
+                 "7.8e-9 127 697 and 135 273; a grid point at most 41 351 and 2 815 (dphi = "
+                 "pi/2 - 4e-6). A cost cap, not a tolerance: a run that needs more fails, and its "
+                 "edge is counted unresolved.",
+                 "The event solver's cost grows as the edge is approached (its approach to each "
+                 "stop in the variable sigma and its Cartesian stiff steps below |v| ~ 1e-12): "
+                 "a finer refine than 1e-9 would need a larger cap.");
   res.assumption("scene",
                  "beta_x = beta_y = 1, Omega_x = Omega_y = 0.7, xi = 0.5, phi_x = 0, mu_s = mu_k "
                  "= mu, rest at the origin, exact model, 40 periods",
@@ -55,7 +60,7 @@ int reproduce_map_elliptic(const ReproOptions& options) {
     << "[scene]\ntitle = \"2-D oscillator, elliptic forcing\"\n"
     << "[scene.system]\nxi = 0.5\nmu_k = 0.3\nmu_s = 0.3\n"
     << "[scene.forcing.x]\nbeta = 1.0\nOmega = 0.7\n[scene.forcing.y]\nbeta = 1.0\nOmega = 0.7\n"
-    << "[scene.run]\nmodel = \"exact\"\nperiods = 40\nmax_steps = 100000\n"
+    << "[scene.run]\nmodel = \"exact\"\nperiods = 40\nmax_steps = " << max_steps << "\n"
     << "[[axis]]\nkey = \"forcing.phase_difference\"\nfrom = 0.0\nto = 1.5707963267948966\n"
     << "count = " << (full ? 31 : 7) << "\n"
     << "[[axis]]\nkeys = [\"system.mu_k\", \"system.mu_s\"]\nfrom = 0.0\nto = 1.6\ncount = "
@@ -97,14 +102,17 @@ int reproduce_map_elliptic(const ReproOptions& options) {
           fmt(std::sqrt(2.0) * r_dh, 12) + " (the collinear scene is the 1-D map's with beta_z)");
 
   // Edge dphi = pi/2: the exact circle.
+  // (resolved points only: an unresolved one's bracket is wider than refined, and with none
+  // the check fails on NaN)
   double rotating = NAN, radius = 0.0;
   std::size_t circles = 0;
   const std::size_t n1 = m.sweep.axes[1].values.size();
   for (const sweep::BoundaryPoint& p : m.map.boundary)
-    if (p.axis == 1 && p.fixed == m.sweep.axes[0].values.back() &&
+    if (p.axis == 1 && p.fixed == m.sweep.axes[0].values.back() && !p.unresolved &&
         ((p.regime_lo == 0 && p.regime_hi == sweep::regime_rest) ||
          (p.regime_hi == 0 && p.regime_lo == sweep::regime_rest)))
-      rotating = std::abs(p.mid() - 1.0);
+      rotating = std::isnan(rotating) ? std::abs(p.mid() - 1.0)
+                                      : std::max(rotating, std::abs(p.mid() - 1.0));
   for (std::size_t j = 0; j < n1; ++j) {
     const std::size_t i = m.map.grid.size() - n1 + j; // the last column
     const double mu = m.sweep.values(i)[1];
@@ -115,8 +123,9 @@ int reproduce_map_elliptic(const ReproOptions& options) {
     ++circles;
   }
   res.check_at_most("map_elliptic_rotating_edge_vs_circle", rotating, 1e-8, Kind::quantitative,
-                    "dphi = pi/2: the refined non-stop/rest boundary against mu/beta = 1 "
-                    "(the circle exists iff beta > mu_k, the mass starts iff beta > mu_s)");
+                    "dphi = pi/2: the refined non-stop/rest boundary (its resolved points; none: "
+                    "NaN, a failure) against mu/beta = 1 (the circle exists iff beta > mu_k, the "
+                    "mass starts iff beta > mu_s)");
   res.check_at_most("map_elliptic_rotating_edge_circle_radius", radius, 1e-8, Kind::quantitative,
                     "dphi = pi/2: max |x| of the " + std::to_string(circles) +
                         " moving grid points against the circle's closed-form radius "
