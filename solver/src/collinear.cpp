@@ -2,7 +2,7 @@
 // The motion stays on the line through the origin along d when the forcing vector is d times one
 // scalar function of time, the start position and velocity lie on that line and the damping is
 // isotropic: then the perpendicular component obeys a homogeneous linear ODE from zero data with
-// friction along the line (PHYSICS.md, "Collinear forcing ... keeps the motion on the line").
+// friction along the line (docs/physics.md, "The exact isotropic Coulomb law").
 #include <algorithm>
 #include <cmath>
 #include <complex>

@@ -1,4 +1,4 @@
-// The exact isotropic Coulomb model (PHYSICS.md): the pieces shared by its solvers
+// The exact isotropic Coulomb model (docs/physics.md): the pieces shared by its solvers
 // (exact_model.hpp) and the 2-D event-driven solver solve_exact_event.
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,8 @@
 //   v_theta = (1 - theta) v + theta v+,  q_theta = (1 - theta) q + theta q+,
 //   F_theta = (1 - theta) F(t) + theta F(t + h),
 // and the friction impulse p in the disk |p| <= h mu, p = -h mu v+/|v+| when v+ != 0 (the
-// set-valued law of PHYSICS.md on the velocity at the step end). Eliminating q+ gives, per axis,
+// set-valued law of docs/physics.md on the velocity at the step end). Eliminating q+ gives, per
+// axis,
 //   v+ = v_free + W p,   W = 1 / (1 + h theta xi + h^2 theta^2),
 //   v_free = v + W h [F_theta - xi v - q - theta h v],
 // so p is the closed-form projection: stick (v+ = 0) when |v_free| <= W h mu, else

@@ -12,11 +12,11 @@
 // (the exact event solver's stiff slides and stiff approaches: exact_event.cpp). For N = 4 the
 // arithmetic is that of the 4-D version it generalises (same steps, same bits).
 //
-// Why here: a slide at speed |v| has the friction-direction relaxation rate mu_k/|v| (PHYSICS.md,
-// exact law): explicit steps are limited to about |v|/(2 mu_k) however smooth the motion, and
-// the start of a slide from rest (|v| ~ tau^2 after a breakaway at |F_in| = mu_s = mu_k) is
-// singular. Radau IIA is L-stable and stiffly accurate; its Newton iteration converges to the
-// stage solution whatever the Jacobian's quality, so an approximate Jacobian at rest costs
+// Why here: a slide at speed |v| has the friction-direction relaxation rate mu_k/|v|
+// (docs/physics.md, exact law): explicit steps are limited to about |v|/(2 mu_k) however smooth the
+// motion, and the start of a slide from rest (|v| ~ tau^2 after a breakaway at |F_in| = mu_s =
+// mu_k) is singular. Radau IIA is L-stable and stiffly accurate; its Newton iteration converges to
+// the stage solution whatever the Jacobian's quality, so an approximate Jacobian at rest costs
 // iterations, not accuracy.
 #include <algorithm>
 #include <array>

@@ -20,7 +20,7 @@ double direction_angle(double a, double b) {
 }
 
 std::optional<double> friction_direction_angle(Vec2 v, Vec2 F_in) {
-  // Eq. (14), reading of PHYSICS.md item 4: "x' v y' != 0" means (x', y') != (0, 0).
+  // Eq. (14), reading of docs/physics.md, errata 4: "x' v y' != 0" means (x', y') != (0, 0).
   if (v.x != 0.0 || v.y != 0.0) return direction_angle(v.x, v.y);             // chi, Eq. (6)
   if (F_in.x != 0.0 || F_in.y != 0.0) return direction_angle(F_in.x, F_in.y); // psi, Eq. (13)
   return std::nullopt; // the empty set: zero friction force equilibrium
@@ -53,7 +53,7 @@ Vec2 stick_resultant(const XiaParameters& p, Vec2 F_in, Vec2 e) {
     // Eqs. (21)-(22) with F_mu_s = R(theta) N mu_s (cos theta, sin theta) of Eq. (17).
     return F_in - mu_s * e;
   }
-  // Consistent reading (PHYSICS.md item 5): static friction balances the input force up to
+  // Consistent reading (docs/physics.md, errata 5): static friction balances the input force up to
   // mu_s (Eq. 16), and at the limit is mu_s along F_in (Eq. 17 with theta from Eq. 13).
   const double m = norm(F_in);
   if (m <= mu_s) return {0.0, 0.0};
@@ -68,8 +68,9 @@ bool breakaway_condition(const System& sys, Vec2 F_in) {
 
 bool stick_condition_eq30(const XiaParameters& p, Vec2 F_in, Vec2 v, std::optional<double> theta) {
   // Eq. (30) as printed, with the model's own weights. With theta undetermined R(theta) = 0 and
-  // the strict inequalities fail. Note (PHYSICS.md item 7, and our finding): for motion along an
-  // axis the other component reads |0| < |0|, so Eq. (30) never declares stick on a 1-D line.
+  // the strict inequalities fail. Note (docs/physics.md, errata 7, and our finding): for motion
+  // along an axis the other component reads |0| < |0|, so Eq. (30) never declares stick on a 1-D
+  // line.
   const Vec2 e = unit(theta);
   const Vec2 w = weights(p, v);
   const double mu_s = p.system.mu_s, mu_k = p.system.mu_k;

@@ -1,4 +1,4 @@
-// Readings of the paper that the code takes (PHYSICS.md "Reading the paper"), pinned by the
+// Readings of the paper that the code takes (docs/physics.md "Reading the paper"), pinned by the
 // numbers they give.
 #include <gtest/gtest.h>
 

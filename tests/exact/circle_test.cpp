@@ -1,5 +1,5 @@
 // The symmetric oscillator under a rotating force from rest settles on the exact circle
-// (PHYSICS.md, Fig. 5): radius A from [(1 - W^2)^2 + (xi W)^2] A^2 + 2 xi W mu_k A + mu_k^2 -
+// (docs/physics.md, Fig. 5): radius A from [(1 - W^2)^2 + (xi W)^2] A^2 + 2 xi W mu_k A + mu_k^2 -
 // beta^2 = 0. Event solver within 1e-9; Moreau-Jean within O(dt), observed order 1 +- 0.2.
 #include <gtest/gtest.h>
 

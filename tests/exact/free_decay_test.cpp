@@ -1,4 +1,4 @@
-// Free decay from rest at x0 > mu_s (PHYSICS.md): successive extremes obey
+// Free decay from rest at x0 > mu_s (docs/physics.md): successive extremes obey
 // |x_{n+1}| = (|x_n| - mu_k) q - mu_k, q = exp(-zeta pi/omega_d), half-periods pi/omega_d, until
 // |x_n| <= mu_s, where the mass stays. Checked for the 1-D analytic solver and, forced through
 // solve_exact_event, for the 2-D event solver, on an axis and on an oblique line.

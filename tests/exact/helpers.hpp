@@ -24,7 +24,7 @@ inline Scene exact_scene(double xi, double mu_s, double mu_k, double bx, double 
   return s;
 }
 
-/// The radius of the exact circle under a rotating force (PHYSICS.md, Fig. 5):
+/// The radius of the exact circle under a rotating force (docs/physics.md, Fig. 5):
 /// [(1 - W^2)^2 + (xi W)^2] A^2 + 2 xi W mu_k A + mu_k^2 - beta^2 = 0, the positive root.
 inline double circle_radius(double xi, double mu_k, double beta, double W) {
   const double a = (1.0 - W * W) * (1.0 - W * W) + xi * W * xi * W;

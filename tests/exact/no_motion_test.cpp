@@ -1,4 +1,4 @@
-// From rest at the origin the mass never moves when beta <= mu_s (PHYSICS.md; Fig. 5 right):
+// From rest at the origin the mass never moves when beta <= mu_s (docs/physics.md; Fig. 5 right):
 // the displacement is exactly 0, for the 1-D analytic, the 2-D event and the Moreau solvers.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Rotation invariance (PHYSICS.md): rotating the forcing vector by an angle rotates the exact
+// Rotation invariance (docs/physics.md): rotating the forcing vector by an angle rotates the exact
 // trajectory (within 1e-10). Also prints how far Xia's model and its isotropic variant are off.
 #include <gtest/gtest.h>
 

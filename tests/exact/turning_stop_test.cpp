@@ -1,6 +1,6 @@
 // Turning stops (a 2-D slide that stops while its direction turns towards the line of F_in),
 // checked against a second integrator: GSL's rk8pd on the slide in the variable sigma
-// (dt/dsigma = |v|, PHYSICS.md exact law), written here from Eqs. (10)-(11) with
+// (dt/dsigma = |v|, docs/physics.md exact law), written here from Eqs. (10)-(11) with
 // F_mu = mu_k v/|v|, at 1e-14, followed down to |v| = 1e-12 |v0| where the remaining time
 // |v|/rate is below 1e-10 and its first-order error below 1e-20. Checked:
 //  - exact::extrapolate_stop from states on that reference path: its time and stop position

@@ -1,4 +1,4 @@
-// Den Hartog's boundary: the values of PHYSICS.md, the undamped closed form, continuity in xi.
+// Den Hartog's boundary: the values of docs/physics.md, the undamped closed form, continuity in xi.
 #include "coulomb2d/reference/den_hartog_boundary.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@ namespace cr = coulomb2d::reference;
 constexpr double pi = std::numbers::pi;
 
 TEST(Boundary, ValuesQuotedInPhysicsNotes) {
-  // PHYSICS.md quotes 4 digits; measured 0.414245506 and 0.536653784.
+  // docs/physics.md quotes 4 digits; measured 0.414245506 and 0.536653784.
   EXPECT_NEAR(cr::den_hartog_boundary(0.7, 0.5), 0.4142, 1e-4);
   EXPECT_NEAR(cr::den_hartog_boundary(1.0, 0.5), 0.5367, 1e-4);
 }

@@ -1,5 +1,5 @@
 // The exact circle under a rotating force: substituted back into the 2-D equations, integrated
-// by RK4, and the stick/move logic of PHYSICS.md.
+// by RK4, and the stick/move logic of docs/physics.md.
 #include "coulomb2d/reference/circle.hpp"
 
 #include <gtest/gtest.h>
@@ -102,7 +102,7 @@ TEST(Circle, StickAndMoveLogic) {
   EXPECT_FALSE(both.moves);
   EXPECT_TRUE(both.exists);
   EXPECT_GT(both.radius, 0.0);
-  // beta = mu_s: "reaches" is not "exceeds" -- still at rest (PHYSICS.md: beta <= mu_s).
+  // beta = mu_s: "reaches" is not "exceeds" -- still at rest (docs/physics.md: beta <= mu_s).
   EXPECT_FALSE(cr::rotating_circle(0.4, 0.2, 1.0, 0.4, 0.4).moves);
   EXPECT_TRUE(cr::rotating_circle(0.5, 0.2, 1.0, 0.4, 0.4).moves);
 }

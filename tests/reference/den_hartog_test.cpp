@@ -1,5 +1,5 @@
 // Den Hartog's non-stop solution against independent computations: a self-written RK4 over the
-// half-period, the explicit formulas of PHYSICS.md, the linear and undamped limits.
+// half-period, the explicit formulas of docs/physics.md, the linear and undamped limits.
 #include "coulomb2d/reference/den_hartog.hpp"
 
 #include <gtest/gtest.h>
@@ -65,8 +65,8 @@ TEST(TransitionMatrix, MatchesTaylorSeriesInAllDampingCases) {
 }
 
 TEST(DenHartog, CoefficientsMatchExplicitFormulas) {
-  // PHYSICS.md: a1 = (E^2 - 1 + 2 zeta E S/w)/D, a2 = -2 E S/(w D), D = 1 + 2 E C + E^2, zeta < 1.
-  // Same arithmetic up to the order of operations: 1e-13 relative.
+  // docs/physics.md: a1 = (E^2 - 1 + 2 zeta E S/w)/D, a2 = -2 E S/(w D), D = 1 + 2 E C + E^2, zeta
+  // < 1. Same arithmetic up to the order of operations: 1e-13 relative.
   for (const double xi : {0.1, 0.5, 1.0, 1.9})
     for (const double Omega : {0.45, 0.7, 1.0, 1.3, 3.0}) {
       const double zeta = xi / 2, w = std::sqrt(1 - zeta * zeta), h = pi / Omega;

@@ -1,4 +1,4 @@
-// Free decay from rest: the recursion of PHYSICS.md against RK4 half-swings.
+// Free decay from rest: the recursion of docs/physics.md against RK4 half-swings.
 #include "coulomb2d/reference/free_decay.hpp"
 
 #include <gtest/gtest.h>

@@ -25,7 +25,7 @@ struct Event {
   bool stop; // true: slide -> stick, false: stick -> slide
 };
 
-// The exact 1-D stick-slip law (PHYSICS.md), from a breakaway at (x0, t0) in direction sigma,
+// The exact 1-D stick-slip law (docs/physics.md), from a breakaway at (x0, t0) in direction sigma,
 // until t_end: RK4 slides (dt) landed on x' = 0 by Newton steps, then stick while
 // |beta cos(Omega t) - x| < mu_s, the breakaway sampled every dt and bisected to 1e-15.
 std::vector<Event> simulate(const cr::OscillatorParameters& p, double t0, double x0, double sigma,

@@ -80,8 +80,8 @@ TEST(XiaBranches, StuckBranchEq16HoldsTheMassAtRest) {
 }
 
 TEST(XiaBranches, LiteralReadingPushesAStuckMass) {
-  // PHYSICS.md item 5: Eqs. (21)-(22) with (17) read literally give F_l = F_in - mu_s e_theta,
-  // a push of magnitude mu_s - |F_in| against F_in on a mass that should stay at rest.
+  // docs/physics.md, errata 5: Eqs. (21)-(22) with (17) read literally give F_l = F_in - mu_s
+  // e_theta, a push of magnitude mu_s - |F_in| against F_in on a mass that should stay at rest.
   const XiaForces f =
       xia_forces(params(0.4, 0.3, 1e3, false, StickResultant::literal), {0.3, 0.0}, {0, 0}, {0, 0});
   EXPECT_TRUE(f.stuck_branch);

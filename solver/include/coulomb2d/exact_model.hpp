@@ -1,7 +1,7 @@
 #pragma once
-// Shared pieces of the exact isotropic Coulomb model (../shared/PHYSICS.md, "The exact isotropic
-// Coulomb law"): the input force (Eq. 23), the stop decision (stick or instant reversal), the
-// breakaway search, and the bookkeeping of samples, events, stick intervals and chattering that
+// Shared pieces of the exact isotropic Coulomb model (../shared/docs/physics.md, "The exact
+// isotropic Coulomb law"): the input force (Eq. 23), the stop decision (stick or instant reversal),
+// the breakaway search, and the bookkeeping of samples, events, stick intervals and chattering that
 // the event-driven 2-D solver, the analytic 1-D solver and Moreau-Jean share.
 // Light on purpose: the root finders and integrators stay in the solvers' .cpp files.
 #include <cstdint>
@@ -101,7 +101,8 @@ public:
   static constexpr std::int64_t event_budget = 50'000'000;
 
   Recorder(Solution& sol, const SolveOptions& options)
-      : sol_(sol), record_from_(options.record_from), sink_(options.sink ? &options.sink : nullptr) {}
+      : sol_(sol), record_from_(options.record_from),
+        sink_(options.sink ? &options.sink : nullptr) {}
 
   /// The sample of a sliding state: friction mu_k e with e = v/|v| (or F_in/|F_in| at v = 0).
   static Sample slip_sample(const Scene&, double t, const State& s, Vec2 direction);
@@ -128,7 +129,7 @@ private:
   double record_from_;
   const SampleSink* sink_;
   double sink_t_ = -std::numeric_limits<double>::infinity(); // the last streamed time
-  std::vector<double> ring_; // the last chatter_events event times
+  std::vector<double> ring_;                                 // the last chatter_events event times
   std::size_t next_ = 0;
 };
 
@@ -139,7 +140,7 @@ inline Vec2 unit_or_zero(Vec2 a) {
 }
 
 /// A stop extrapolated from a slide state close to it: the speed s = |v| falls at
-/// rate = mu_k - F_in.e (e = v/|v|; PHYSICS.md, exact law), so to first order the stop is
+/// rate = mu_k - F_in.e (e = v/|v|; docs/physics.md, exact law), so to first order the stop is
 /// tau = s/rate later, at q + (s tau/2) e. With harmonic forcing (|F''| bounded) also to second
 /// order, with the rate's time derivative r1 exact from the state:
 ///   s = rate tau + r1 tau^2/2,  tau ~ s/rate - r1 (s/rate)^2/(2 rate),

@@ -1,5 +1,5 @@
 #pragma once
-// Xia's model as printed, Eqs. (13)-(30), with the readings of ../shared/PHYSICS.md chosen and
+// Xia's model as printed, Eqs. (13)-(30), with the readings of ../shared/docs/physics.md chosen and
 // named where the paper is ambiguous. Each piece is a free function, tested on its own.
 #include <optional>
 
@@ -9,8 +9,8 @@
 namespace coulomb2d {
 
 /// Eqs. (6) and (13) exactly as printed: atan(b/a) for a >= 0, pi - atan(b/a) for a < 0 and
-/// b >= 0, pi + atan(b/a) for a < 0 and b < 0. Erratum (PHYSICS.md item 1): the middle branch is
-/// in the wrong quadrant (it should be pi + atan(b/a)); kept only so a test can show it.
+/// b >= 0, pi + atan(b/a) for a < 0 and b < 0. Erratum (docs/physics.md, errata 1): the middle
+/// branch is in the wrong quadrant (it should be pi + atan(b/a)); kept only so a test can show it.
 double friction_direction_angle_as_printed(double a, double b);
 /// The intended angle of Eqs. (6)/(13): atan2(b, a) in (-pi, pi].
 double direction_angle(double a, double b);
