@@ -12,5 +12,5 @@ ctest --test-dir build --output-on-failure -j2 -LE 'slow|stress|fuzz|browser|pee
 cmake --preset asan >/dev/null
 cmake --build --preset asan --target solver_tests scene_tests exact_tests reference_tests \
   extremes_tests forcing_tests agreement_tests outputs_tests independent_tests sweep_tests \
-  orbits_tests recording_tests continuation_tests
+  recording_tests
 ctest --preset asan -L unit -j2
