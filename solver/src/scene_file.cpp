@@ -6,6 +6,7 @@
 // more than one (xi vs xi_x/xi_y, beta vs harmonics[i].beta) and where each value stood, so that
 // every message names the key as written in the file and its line.
 #include "coulomb2d/scene_file.hpp"
+#include "coulomb2d/printable.hpp"
 
 #include <toml++/toml.h>
 
@@ -85,27 +86,6 @@ std::string join(const std::vector<std::string>& words, std::string_view sep = "
   for (const std::string& w : words) {
     if (!s.empty()) s += sep;
     s += w;
-  }
-  return s;
-}
-
-// Text from the file, safe to print on a terminal: control and non-ASCII bytes as \xNN, cut.
-std::string printable(std::string_view text, std::size_t max_len = 60) {
-  std::string s;
-  for (char ch : text) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (u >= 0x20 && u < 0x7f) {
-      s += ch;
-    } else {
-      constexpr char hex[] = "0123456789abcdef";
-      s += "\\x";
-      s += hex[u >> 4];
-      s += hex[u & 15];
-    }
-    if (s.size() >= max_len) {
-      s += "...";
-      break;
-    }
   }
   return s;
 }

@@ -14,30 +14,11 @@
 #include <string_view>
 #include <vector>
 
+#include "coulomb2d/printable.hpp"
+
 namespace coulomb2d {
 
 namespace {
-
-// Text from the file, safe to print on a terminal: control and non-ASCII bytes as \xNN, cut.
-std::string printable(std::string_view text, std::size_t max_len = 60) {
-  std::string s;
-  for (char ch : text) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (u >= 0x20 && u < 0x7f) {
-      s += ch;
-    } else {
-      constexpr char hex[] = "0123456789abcdef";
-      s += "\\x";
-      s += hex[u >> 4];
-      s += hex[u & 15];
-    }
-    if (s.size() >= max_len) {
-      s += "...";
-      break;
-    }
-  }
-  return s;
-}
 
 // What a path is when it is not a regular file (stat follows symbolic links), or why it is too
 // big; nullopt for a regular file of at most series_max_file_bytes.

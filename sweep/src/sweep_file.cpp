@@ -13,6 +13,7 @@
 #include <functional>
 #include <sstream>
 
+#include "coulomb2d/printable.hpp"
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/sweep/rows.hpp"
 #include "scene_keys.hpp"
@@ -61,24 +62,6 @@ std::string number_text(double v) {
 std::string join(const std::vector<std::string>& words) {
   std::string s;
   for (const std::string& w : words) s += (s.empty() ? "" : ", ") + w;
-  return s;
-}
-
-// Text from the file, safe on a terminal: bytes that are not printable ASCII as \xNN, cut.
-std::string printable(std::string_view text, std::size_t max_len = 80) {
-  std::string s;
-  for (char ch : text) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (u >= 0x20 && u < 0x7f) {
-      s += ch;
-    } else {
-      constexpr char hex[] = "0123456789abcdef";
-      s += "\\x";
-      s += hex[u >> 4];
-      s += hex[u & 15];
-    }
-    if (s.size() >= max_len) return s + "...";
-  }
   return s;
 }
 
@@ -251,7 +234,7 @@ Axis read_axis(const Context& c, const toml::table& t, const std::string& path) 
            " = 1: a single value needs from = to (or values = [...])");
   axis.scale = scale.value_or("lin");
   if (axis.scale != "lin" && axis.scale != "log") {
-    std::string rest = " = \"" + printable(axis.scale) + "\": must be \"lin\" or \"log\"";
+    std::string rest = " = \"" + printable(axis.scale, 80) + "\": must be \"lin\" or \"log\"";
     if (const auto m = closest_match(axis.scale, {"lin", "log"}))
       rest += "; did you mean '" + *m + "'?";
     c.fail(t.get("scale")->source(), path + ".scale", rest, "lin | log");
@@ -293,7 +276,7 @@ MapSettings read_map(const Context& c, const toml::table& t, What what) {
       const std::string& name = el.as_string()->get();
       const auto& known = point_fields(what);
       if (std::find(known.begin(), known.end(), name) == known.end()) {
-        std::string rest = " = \"" + printable(name) + "\": not a summary field";
+        std::string rest = " = \"" + printable(name, 80) + "\": not a summary field";
         if (const auto near = closest_match(name, known)) rest += "; did you mean '" + *near + "'?";
         c.fail(el.source(), "map.fields[" + std::to_string(i) + "]",
                rest + " (allowed: " + join(known) + ")", join(known));
@@ -355,7 +338,7 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
     const toml::source_region& r = doc.get("what")->source();
     if (*w == "orbit") s.what = What::orbit;
     if (*w != "run" && *w != "orbit")
-      c.fail(r, "what", " = \"" + printable(*w) + "\": must be \"run\" or \"orbit\"",
+      c.fail(r, "what", " = \"" + printable(*w, 80) + "\": must be \"run\" or \"orbit\"",
              "\"run\" or \"orbit\"");
   }
 
@@ -425,7 +408,7 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
       const toml::source_region& r =
           kn->as_array() ? kn->as_array()->get(i)->source() : kn->source();
       if (!detail::is_sweepable(k)) {
-        std::string rest = " = \"" + printable(k) + "\": not a sweepable scene key";
+        std::string rest = " = \"" + printable(k, 80) + "\": not a sweepable scene key";
         if (const auto m = closest_match(k, sweepable_keys()))
           rest += "; did you mean '" + *m + "'?";
         c.fail(r, where,
