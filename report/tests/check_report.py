@@ -17,7 +17,8 @@ Checks, independently of the generator's code:
   every claim is in the figure's claims table and in the summary table, ahead of the checks
   table; each claim's verdict is what the checks it names give (recomputed here); every
   regression pin is in the figure's pins table;
-* no image is shown twice; the text cites no file outside the repository (PHYSICS.md, ../shared);
+* no image is shown twice; the text cites no file outside the repository (no path that climbs out of
+  it, no upper-case notes file but the repository's README.md and CHANGELOG.md);
 * the Markdown twin README.md references the same set of images and shows every check's name and
   full value; the errata table has a row per errata item, marked "not yet pinned" when no test.
 Prints one line per problem; exit code 1 when there is any.
@@ -407,9 +408,12 @@ def check_report(report: Path, build: Path, errata: Path | None = None) -> list[
             errors.append(f"index.html: image '{s}' is shown {n} times")
     # the page stands alone: no reference to files outside the repository
     text_all = "".join(page.text_chunks)
-    for bad in ("PHYSICS.md", "../shared", "/work/shared"):
-        if bad in text_all:
-            errors.append(f"index.html: the text refers to '{bad}' (cite docs/physics.md §errata N)")
+    outside = re.compile(
+        r"(?<![\w.])\.\./\w[\w./-]*"  # a path that climbs out of the repository
+        r"|\b(?!README\.md|CHANGELOG\.md)[A-Z][A-Z_]+\.md\b"  # notes the repository does not hold
+    )
+    for bad in sorted(set(m.group(0) for m in outside.finditer(text_all))):
+        errors.append(f"index.html: the text refers to '{bad}' (cite docs/physics.md §errata N)")
     for fn, data in figures.items():
         if not isinstance(data, dict):
             continue

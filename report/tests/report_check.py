@@ -179,8 +179,8 @@ def main() -> int:
     expect_errors(d, build, "an image shown twice", r"fig6/fig6\.png' is shown 2 times")
 
     d = fresh("shared-reference")
-    edit(d / "index.html", "</main>", "<p>see PHYSICS.md item 5</p></main>")
-    expect_errors(d, build, "a reference to a file outside the repository", r"refers to 'PHYSICS\.md'")
+    edit(d / "index.html", "</main>", "<p>see NOTES.md item 5</p></main>")
+    expect_errors(d, build, "a reference to a file outside the repository", r"refers to 'NOTES\.md'")
 
     b8 = work / "build-typed-verdict"
     shutil.copytree(build, b8)

@@ -1,5 +1,5 @@
 #pragma once
-// Shared pieces of the exact isotropic Coulomb model (../shared/docs/physics.md, "The exact
+// Shared pieces of the exact isotropic Coulomb model (docs/physics.md, "The exact
 // isotropic Coulomb law"): the input force (Eq. 23), the stop decision (stick or instant reversal),
 // the breakaway search, and the bookkeeping of samples, events, stick intervals and chattering that
 // the event-driven 2-D solver, the analytic 1-D solver and Moreau-Jean share.

@@ -1,5 +1,5 @@
 #pragma once
-// Xia's model as printed, Eqs. (13)-(30), with the readings of ../shared/docs/physics.md chosen and
+// Xia's model as printed, Eqs. (13)-(30), with the readings of docs/physics.md chosen and
 // named where the paper is ambiguous. Each piece is a free function, tested on its own.
 #include <optional>
 
