@@ -466,12 +466,23 @@ private:
       if (t_ >= t_end_) return SlideEnd::end;
       return back ? SlideEnd::reversal : SlideEnd::stop;
     }
+    if (exact::stop_is_reversal(F_at, scene_.forcing.rate(ts), sy_.mu_s)) {
+      // Moving along F_in but not yet turned onto it when |v| fell to rho_stop: with
+      // |F_in| > mu_s >= mu_k the speed stops falling once F_in.e exceeds mu_k (the direction
+      // relaxes towards F_in), so the exact law has no stop here: the turn finishes within a
+      // displacement O(rho_stop^2) and the mass slides on along F_in, as in the collinear case
+      // above (a line orbit perturbed sideways by ~1e-8 reaches rho_stop mid-turn at its
+      // reversals). Not differentiable: where the turn ends is not resolved.
+      non_differentiable("a turn at vanishing speed with |F_in| > mu_s at t = " +
+                         std::to_string(ts) + " (a reversal without stick; not resolved)");
+      res_.events.push_back({EventKind::reversal, ts, qs, norm(F_at)});
+      t_ = std::min(ts, t_end_);
+      if (t_ >= t_end_) return SlideEnd::end;
+      return SlideEnd::reversal;
+    }
     res_.events.push_back({EventKind::stop, ts, qs, r});
     if (!(r > 1e-9 * std::max(sy_.mu_k, 1e-300)))
       non_differentiable("a stop where |F_in| = mu_k (the speed's fall rate vanishes)");
-    if (exact::stop_is_reversal(F_at, scene_.forcing.rate(ts), sy_.mu_s)) {
-      return failed("a turning stop with |F_in| > mu_s at t = " + std::to_string(ts));
-    }
     t_ = ts;
     if (t_ >= t_end_) { // (the stop falls within round-off of the end)
       t_ = t_end_;

@@ -67,7 +67,9 @@ nlohmann::json orbit_json(const Scene& scene, const PeriodicOrbit& o) {
                    {"block", matrix_json(p.block)},
                    {"growth", number(p.growth)},
                    {"inline_drift", number(p.inline_drift)},
-                   {"displacement", number(p.displacement)}});
+                   {"displacement", number(p.displacement)},
+                   {"ok", p.ok},
+                   {"message", p.message}});
     l["transverse"] = t;
     l["transverse_continuous"] = o.transverse_continuous;
     j["line"] = l;

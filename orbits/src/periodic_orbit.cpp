@@ -285,6 +285,28 @@ private:
     return std::move(out_);
   }
 
+  // The stops of one period of the orbit. The analysis counts the stick intervals that begin in
+  // (t0, t0 + kT) of the one-period record from x0; on a periodic orbit a stop within the
+  // integration's error of t0 shows at both ends of that record (counted twice) or, when x0 is
+  // stuck, at neither (the record's last stop pushed past its end: counted none). A stop that
+  // begins within 1e-8 kT of t0 and another within 1e-8 kT of t0 + kT are one stop; a record
+  // that starts stuck and ends sliding lost its last stop to the end.
+  double stops_once(const Analysis& an, double t0) const {
+    double n = an.stops_in_window;
+    if (!std::isfinite(n)) return an.stops_per_period;
+    const double tol = 1e-8 * Tk_, t1 = t0 + Tk_;
+    bool near_start = false, near_end = false, start_stuck = false, end_stuck = false;
+    for (const StickInterval& k : an.stick_intervals) {
+      if (k.begin <= t0) start_stuck = true;
+      if (k.begin > t0 && k.begin <= t0 + tol) near_start = true;
+      if (k.begin >= t1 - tol && k.begin < t1) near_end = true;
+      if (k.end >= t1) end_stuck = true;
+    }
+    if (near_start && near_end) n -= 1.0;
+    if (start_stuck && !end_stuck) n += 1.0;
+    return n;
+  }
+
   // The orbit over one period from t0 with the scene's own solver: samples, analysis, energy.
   void describe(const State& x0) {
     Scene orb = scene_;
@@ -300,7 +322,7 @@ private:
     }
     out_.residual_solver = norm4(minus(sol.samples.back().state, x0));
     const Analysis an = analyse(orb, sol);
-    out_.stops_per_period = an.stops_per_period;
+    out_.stops_per_period = stops_once(an, sol.t_begin);
     out_.stick_fraction = an.stick_fraction;
     out_.max_abs_x = an.max_abs_x;
     out_.max_abs_y = an.max_abs_y;
@@ -342,9 +364,10 @@ private:
         const PeriodMapResult r = detail_flow_2d(x, po);
         out_.stats.rhs_calls += r.stats.rhs_calls;
         out_.stats.periods_integrated += 1.0;
-        if (!r.ok) {
+        if (!r.ok) { // unknown at this size, not evidence of a discontinuity
           p.displacement = std::numeric_limits<double>::quiet_NaN();
-          continuous = false;
+          p.ok = false;
+          p.message = r.message;
           continue;
         }
         const State e = minus(r.state, s);
@@ -354,37 +377,52 @@ private:
                                   std::hypot(d.x * e[0] + d.y * e[1], d.x * e[2] + d.y * e[3]) / h);
         p.displacement = std::max(p.displacement, norm4(e));
       }
-      const auto mu = eigenvalues2(p.block);
+      const auto mu = p.ok ? eigenvalues2(p.block) : std::vector<std::complex<double>>{};
       p.growth = mu.empty() ? std::numeric_limits<double>::quiet_NaN() : std::abs(mu.front());
       out_.transverse.push_back(p);
     }
     // P continuous across the line: the displacement shrinks with the perturbation (at the
     // smallest size at most 1e3 times it; a stop on the line with mu_k < |F_in| < mu_s becomes a
     // turn-around without a stick off the line, a jump of O(1) whatever the size)
+    // Judged at the smallest size whose flows integrated; a failed probe is reported as such.
+    const TransverseProbe* smallest = nullptr;
+    bool all_ok = true;
+    for (const TransverseProbe& p : out_.transverse) {
+      all_ok = all_ok && p.ok;
+      if (p.ok && (!smallest || p.size < smallest->size)) smallest = &p;
+    }
     if (!out_.transverse.empty()) {
-      const TransverseProbe& smallest =
-          *std::min_element(out_.transverse.begin(), out_.transverse.end(),
-                            [](const auto& a, const auto& b) { return a.size < b.size; });
-      continuous = continuous && smallest.displacement <= 1e3 * smallest.size;
+      continuous = smallest && smallest->displacement <= 1e3 * smallest->size;
       out_.transverse_continuous = continuous;
       std::string m = "; measured transverse growth (the 2-D flow):";
       char buf[96];
       for (const auto& p : out_.transverse) {
-        std::snprintf(buf, sizeof buf, " %.6g at size %.0e (displacement %.2g),", p.growth, p.size,
-                      p.displacement);
+        if (p.ok)
+          std::snprintf(buf, sizeof buf, " %.6g at size %.0e (displacement %.2g),", p.growth,
+                        p.size, p.displacement);
+        else
+          std::snprintf(buf, sizeof buf, " not measured at size %.0e (a flow failed),", p.size);
         m += buf;
       }
       m.pop_back();
-      if (!continuous)
+      for (const auto& p : out_.transverse)
+        if (!p.ok) {
+          std::snprintf(buf, sizeof buf, "; at size %.0e the perturbed flow failed: ", p.size);
+          m += buf + p.message;
+        }
+      if (!smallest)
+        m += "; no transverse probe integrated: continuity across the line is not known";
+      else if (!continuous)
         m += "; P is discontinuous across the line: a transverse perturbation of any size moves "
              "the state by O(1) after one period (a stop on the line does not stick off it)";
+      if (!all_ok) m += "; stability in 2-D is not asserted while a probe failed";
       out_.differentiable_reason += m;
     }
-    // stable in 2-D only if P is continuous across the line and the measured transverse growth
-    // is below 1 at every size as well
-    bool transverse_ok = continuous;
+    // stable in 2-D only if every probe integrated, P is continuous across the line and the
+    // measured transverse growth is below 1 at every size as well
+    bool transverse_ok = continuous && all_ok;
     for (const auto& p : out_.transverse)
-      transverse_ok = transverse_ok && p.growth < 1.0 - o_.stability_margin;
+      transverse_ok = transverse_ok && p.ok && p.growth < 1.0 - o_.stability_margin;
     out_.stable = out_.stable && transverse_ok;
   }
 

@@ -96,6 +96,25 @@ TEST(OrbitApi, ALineOrbitReportsItsTransverseGrowthBySize) {
   EXPECT_TRUE(orb.stable);
 }
 
+TEST(OrbitApi, EveryTransverseProbeOfDenHartogsOrbitIntegrates) {
+  // Den Hartog's non-stop orbit (xi 0.5, mu/beta 0.3, Omega 0.7): the 1e-8 probe once reached
+  // the speed floor mid-turn at a reversal with |F_in| > mu_s, failed, and the failure was read
+  // as a jump across the line (stable: false). Its transverse displacement is linear in the size
+  // up to O(h) (growth 0.0312778 at 1e-2, 0.0312896 at 1e-4 ... 1e-8, differences 1.2e-5 and
+  // 1.2e-9, 1.5e-10 measured between 1e-6 and 1e-8): 1e-8 bounds the last difference.
+  const auto orb = orbits::periodic_orbit(line_scene(1.0, 0.7, 0.5, 0.3, 0.3));
+  ASSERT_TRUE(orb.converged) << orb.message;
+  ASSERT_TRUE(orb.line);
+  ASSERT_EQ(orb.transverse.size(), 4u);
+  for (const auto& p : orb.transverse) {
+    EXPECT_TRUE(p.ok) << "size " << p.size << ": " << p.message;
+    EXPECT_LT(p.displacement, 1e3 * p.size);
+  }
+  EXPECT_NEAR(orb.transverse[3].growth, orb.transverse[2].growth, 1e-8);
+  EXPECT_TRUE(orb.transverse_continuous);
+  EXPECT_TRUE(orb.stable) << orb.differentiable_reason;
+}
+
 TEST(OrbitApi, ThreadsGiveTheSameOrbit) {
   const Scene s = repro_scene("fig6.toml");
   orbits::PeriodicOrbit a, b;

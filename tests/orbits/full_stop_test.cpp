@@ -2,6 +2,7 @@
 // so exactly two multipliers are 0; the others are those of finite differences of P.
 #include <gtest/gtest.h>
 
+#include "coulomb2d/reference/two_stop.hpp"
 #include "helpers.hpp"
 
 namespace {
@@ -45,6 +46,24 @@ TEST(FullStop, Figure6HasTwoZeroMultipliers) {
 
 TEST(FullStop, Figure8HasTwoZeroMultipliers) {
   check_full_stop_orbit(repro_scene("fig8.toml"), 8.0); // mu_s > mu_k, 8 stick intervals
+}
+
+TEST(FullStop, AStopAtTheWindowStartIsCountedOnce) {
+  // Den Hartog's two-stop orbit (beta 1, Omega 0.5, xi 0.5, mu 0.3) with the forcing phase set so
+  // that its stop at +Z falls at t0 (the closed form's theta_b + Omega tau_s), and 1e-10 before
+  // and after: a stop within the integration's error of t0 shows at both ends of the one-period
+  // record or at neither; it is one stop (2 per period, as the closed form has).
+  const reference::TwoStop ts = reference::two_stop({1.0, 0.5, 0.5, 0.3, 0.3});
+  ASSERT_TRUE(ts.exists) << ts.reason;
+  const double theta_stop = ts.breakaway_phase + 0.5 * ts.slide_time;
+  for (const double shift : {-1e-10, 0.0, 1e-10}) {
+    Scene s = line_scene(1.0, 0.5, 0.5, 0.3, 0.3);
+    s.forcing.x = AxisForcing::harmonic(1.0, 0.5, theta_stop + shift);
+    const auto orb = orbits::periodic_orbit(s);
+    ASSERT_TRUE(orb.converged) << orb.message;
+    EXPECT_EQ(orb.stops_per_period, 2.0) << "phase shift " << shift;
+    EXPECT_NEAR(orb.stick_fraction, ts.stick_fraction, 1e-8) << "phase shift " << shift;
+  }
 }
 
 } // namespace

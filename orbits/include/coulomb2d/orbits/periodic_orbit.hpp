@@ -82,6 +82,8 @@ struct TransverseProbe {
   double growth = 0.0;       ///< the spectral radius of `block`
   double inline_drift = 0.0; ///< max |in-line part of P(s* + h n) - P(s*)| / h over both columns
   double displacement = 0.0; ///< max |P(s* + h n) - P(s*)| over both columns (absolute)
+  bool ok = true;            ///< both perturbed flows integrated (false: `message` says why)
+  std::string message;       ///< why a perturbed flow failed (empty when ok)
 };
 
 struct OrbitStatsTotal {
