@@ -137,6 +137,7 @@ public:
       e.message = "the period map at p = " + num(p) + ": " + r.message;
       return e;
     }
+    if (d != Derivatives::none) last_ = Evaluated{u, p, r};
     const int n = dimension();
     const Vector Pu = pack(r.state, a);
     e.residual.resize(n);
@@ -148,18 +149,19 @@ public:
           e.jacobian[i * (n + 1) + j] =
               (line_ ? r.inline_block[i][j] : r.jacobian[i][j]) - (i == j ? 1.0 : 0.0);
       if (d == Derivatives::all) {
-        // G_p = dP/dp by central differences (one-sided where the scene reader refuses one
-        // side): step cbrt(rtol) (1 + |p|), the error of both the truncation and P's own
-        // error rtol/h ~ rtol^(2/3).
-        const double h = std::cbrt(rtol(*a.scene)) * (1.0 + std::abs(p));
+        // G_p = dP/dp by a forward difference (backward where the scene reader refuses p + h):
+        // step sqrt(rtol) (1 + |p|), truncation and P's own error rtol/h both ~ sqrt(rtol). G_p
+        // only enters the corrector's chord matrix and the tangent (the predictor, the fold's
+        // sign): its error slows the corrector, it does not move the corrected point, which
+        // solves G = 0 to the residual tolerance whatever G_p is. One evaluation of P, not two.
+        const double h = std::sqrt(rtol(*a.scene)) * (1.0 + std::abs(p));
         std::string why_plus, why_minus;
-        const auto plus = image(p + h, u, why_plus);
-        const auto minus = image(p - h, u, why_minus);
+        auto plus = image(p + h, u, why_plus);
+        std::optional<Vector> minus;
+        if (!plus) minus = image(p - h, u, why_minus);
         for (int i = 0; i < n; ++i) {
           double g;
-          if (plus && minus)
-            g = ((*plus)[i] - (*minus)[i]) / (2.0 * h);
-          else if (plus)
+          if (plus)
             g = ((*plus)[i] - Pu[i]) / h;
           else if (minus)
             g = (Pu[i] - (*minus)[i]) / h;
@@ -185,10 +187,12 @@ public:
   }
 
   // The orbit solver from the branch's state: the description of the point.
-  orbits::PeriodicOrbit orbit_at(const At& a, const Vector& u) {
+  orbits::PeriodicOrbit orbit_at(const At& a, const Vector& u, double p) {
     orbits::OrbitOptions oo;
     oo.initial_guess = unpack(u, a);
     oo.section_time = a.t_s;
+    // the corrector's last evaluation was at this point: its monodromy is Newton's first
+    if (last_ && last_->u == u && last_->p == p) oo.initial_map = last_->map;
     oo.rtol = o_.rtol;
     oo.transverse_sizes = o_.transverse_sizes;
     oo.samples = true;
@@ -204,7 +208,7 @@ public:
       ob.message = a.why;
       return ob;
     }
-    orbits::PeriodicOrbit orb = orbit_at(a, u);
+    orbits::PeriodicOrbit orb = orbit_at(a, u, p);
     if (!orb.converged) {
       ob.message = "the orbit solver at p = " + num(p) + ": " +
                    std::string(orbits::to_string(orb.status)) + ", " + orb.message;
@@ -226,7 +230,7 @@ public:
       why = a.why;
       return std::nullopt;
     }
-    const orbits::PeriodicOrbit orb = orbit_at(a, guess);
+    const orbits::PeriodicOrbit orb = orbit_at(a, guess, p);
     if (!orb.converged) {
       why = "the orbit solver at p = " + num(p) + ": " +
             std::string(orbits::to_string(orb.status)) + ", " + orb.message;
@@ -257,6 +261,12 @@ public:
   void set_rtol(double r) { last_rtol_ = r; }
 
 private:
+  struct Evaluated { // the last evaluation with the Jacobian
+    Vector u;
+    double p;
+    orbits::PeriodMapResult map;
+  };
+  std::optional<Evaluated> last_;
   SceneCache scenes_;
   const OrbitBranchOptions& o_;
   bool line_;

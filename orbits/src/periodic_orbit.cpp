@@ -167,7 +167,9 @@ private:
   PeriodicOrbit newton(State s) {
     const Unknowns& U = unknowns_;
     const int n = U.n();
-    PeriodMapResult r = map(s, true);
+    PeriodMapResult r = o_.initial_map && o_.initial_guess && s == *o_.initial_guess
+                            ? *o_.initial_map
+                            : map(s, true);
     if (!r.ok) return fail("the period map: " + r.message);
     double res = norm4(minus(r.state, s));
     int it = 0;

@@ -417,6 +417,65 @@ Stop short_slide_stop(const Slide& slide, double a, double b, const Jet& ja, con
   return stop_time(slide, lo, hi, jlo, jhi, P, calls);
 }
 
+/// A bracket [lo, hi] (s z'(lo) > 0 > s z'(hi)) of a root of s z' in the first output step [a, b]
+/// of a slide that starts from rest (a reversal: s z'(a) = 0, s z''(a) > 0) where s z'(b) > 0:
+/// the dip below 0 and back inside the step that its ends do not show. Each piece is first
+/// tried with positive_between() (s z', s z'' at its ends, |z'''| <= K); a piece it cannot prove
+/// root-free is halved, left half first, within `budget` evaluations of the closed form. A sample
+/// counts as below 0 only under -noise (the closed form's round-off). The case: a reversal whose
+/// net force barely exceeds mu_k (Den Hartog's non-stop orbit near his boundary at light
+/// damping, xi 0.05, Omega 0.48, mu/beta 0.27479: s z' reaches 1e-5, falls to -5.4e-7 within
+/// 0.08 time units and the mass sticks, a stop the output grid of step 0.2 did not see). Not
+/// searched: a start with s z''(a) = 0 (a breakaway with mu_s = mu_k, where positive_between
+/// cannot prove the pieces next to a at any size) and dips inside later steps that neither their
+/// ends nor a located minimum show.
+std::optional<std::pair<double, double>> dip_between(const Slide& slide, double a, double b,
+                                                     const Jet& ja, const Jet& jb, double K,
+                                                     double noise, Complex* P, std::int64_t& calls,
+                                                     int& budget, Jet& jlo, Jet& jhi) {
+  const double s = slide.s;
+  if (budget <= 0 ||
+      positive_between(std::max(0.0, s * ja.dz), s * ja.ddz, s * jb.dz, s * jb.ddz, b - a, K))
+    return std::nullopt;
+  const double m = 0.5 * (a + b);
+  ++calls;
+  --budget;
+  const Jet jm = slide.at(m, P);
+  Jet l, h;
+  if (auto left = dip_between(slide, a, m, ja, jm, K, noise, P, calls, budget, l, h)) {
+    jlo = l;
+    jhi = h;
+    return left;
+  }
+  if (s * jm.dz < -noise) { // the root is in (a, m]: bisect for the last positive sample before
+    double lo = a, hi = m;
+    l = ja;
+    h = jm;
+    for (int k = 0; k < 60 && !(s * l.dz > 0.0); ++k) { // (s z'(a) = 0: a is the start)
+      const double t = 0.5 * (lo + hi);
+      ++calls;
+      const Jet j = slide.at(t, P);
+      if (s * j.dz > 0.0) {
+        lo = t;
+        l = j;
+      } else {
+        hi = t;
+        h = j;
+      }
+    }
+    if (!(s * l.dz > 0.0)) return std::nullopt;
+    jlo = l;
+    jhi = h;
+    return std::pair{lo, hi};
+  }
+  if (auto right = dip_between(slide, m, b, jm, jb, K, noise, P, calls, budget, l, h)) {
+    jlo = l;
+    jhi = h;
+    return right;
+  }
+  return std::nullopt;
+}
+
 double sgn(double a) {
   return a > 0.0 ? 1.0 : (a < 0.0 ? -1.0 : 0.0);
 }
@@ -648,6 +707,26 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
             stop = stop_time(slide, a, tm, ja, jm, scratch.data(), sol.stats.rhs_calls);
             break;
           }
+        }
+        if (a == t && ua == 0.0 && ca > 0.0 && ub > 0.0) { // dip_between: the step after a start
+          Jet jlo, jhi;
+          int budget = 64;
+          const double K = slide.bound3_until(b), L = b - a;
+          // the closed form's round-off in s z': eps times its terms, which are of the order of
+          // the forces (the forcing G, the spring's z) and of the step's own scale
+          const double noise =
+              1e3 * eps *
+              (std::abs(ja.G) + std::abs(ja.z) + std::abs(ub) + std::abs(ca) * L + K * L * L);
+          // s z' rises to at least ca^2 / (2 K) before it can turn down: a dip is only told
+          // from round-off when that is well above the noise (a breakaway with mu_s = mu_k has
+          // ca = 0 up to round-off, and its s z' of ~1e-20 just after the start is noise)
+          if (ca * ca > 2e3 * K * noise)
+            if (const auto br = dip_between(slide, a, b, ja, jb, K, noise, scratch.data(),
+                                            sol.stats.rhs_calls, budget, jlo, jhi)) {
+              stop = stop_time(slide, br->first, br->second, jlo, jhi, scratch.data(),
+                               sol.stats.rhs_calls);
+              break;
+            }
         }
         if (b < t_end && rec.records(b)) { // (the direct closed form: output work)
           const Jet jk = slide.at(b, scratch.data());

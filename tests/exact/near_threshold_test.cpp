@@ -15,10 +15,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "coulomb2d/exact_model.hpp"
+#include "coulomb2d/reference/den_hartog.hpp"
 #include "coulomb2d/solve.hpp"
 #include "near_threshold.hpp"
 #include "sigma_reference.hpp"
@@ -106,6 +108,35 @@ TEST(NearThreshold, LineScenesMeetTheAnalyticSolver) {
   std::printf("[near threshold] line: worst |dq| %.2e, breakaway |dt| %.2e, stop |dt| %.2e "
               "(/tolerance %.3f)\n",
               worst_q, worst_breakaway, worst_stop_dt, worst_stop);
+}
+
+// Den Hartog's non-stop orbit just past his boundary at light damping (beta 1, xi 0.05, Omega
+// 0.48; the boundary is mu/beta = 0.2747840): after each reversal the net force exceeds mu_k by
+// only 2.5e-4, s x' rises to 1e-5 and dips to -5.4e-7 within 0.08 time units, so the mass sticks
+// briefly (the closed form fails its velocity-sign condition). The 1-D solver's output grid (step
+// 0.2) did not see the dip and ran the non-stop orbit (a 9.5e-6 error of the refined boundary on
+// the full xi = 0.05 regime map). The 1-D solver must agree with the closed form's verdict on
+// both sides of the boundary (an RK4 integration of the closed form's half cycle, step 6.5e-5,
+// gives the same dip: -5.4e-7 at 0.082). Known limitation: the 2-D event solver, run on this
+// line scene directly (solve() sends collinear scenes to the 1-D solver), misses the dip too
+// (0 sticks at 0.27479); docs/verification.md, "Known limitations".
+TEST(NearThreshold, ADipAfterAReversalIsAStop) {
+  for (const double mu : {0.27478, 0.27479}) {
+    Scene s;
+    s.system.xi_x = s.system.xi_y = 0.05;
+    s.system.mu_s = s.system.mu_k = mu;
+    s.forcing.x = AxisForcing::harmonic(1.0, 0.48, 0.0);
+    s.run.duration = 1500.0; // the transient decays like exp(-0.025 t): 5e-17 at the end
+    const bool nonstop = reference::den_hartog({1.0, 0.48, 0.05, mu, mu}).exists;
+    EXPECT_EQ(nonstop, mu < 0.2747840) << mu;
+    const double T = 2.0 * std::numbers::pi / 0.48;
+    const Solution sol = solve_exact_analytic_1d(s, {});
+    ASSERT_TRUE(sol.ok()) << mu << ": " << sol.message;
+    int sticks = 0; // stick intervals of positive length in the last period
+    for (const StickInterval& k : sol.stick_intervals)
+      if (k.begin >= 1500.0 - T && k.end > k.begin) ++sticks;
+    EXPECT_EQ(sticks, nonstop ? 0 : 2) << mu;
+  }
 }
 
 // The first stop of a 2-D slide against the independent integration from the event solver's

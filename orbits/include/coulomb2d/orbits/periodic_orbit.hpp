@@ -39,6 +39,10 @@ struct OrbitOptions {
   double warmup_periods = 3.0;
   /// Newton starts here (at section_time, default 0) instead of after a marching run.
   std::optional<State> initial_guess;
+  /// P(initial_guess) with its Jacobian, when the caller has it already (a continuation's last
+  /// corrector evaluation): period_map(scene, section_time, initial_guess, k T) at these rtol and
+  /// atol, with jacobian = true. Newton's first evaluation is then not repeated.
+  std::optional<PeriodMapResult> initial_map;
   /// The section time t_s in [0, k T); default: automatic (see the file comment).
   std::optional<double> section_time;
   int max_iterations = 40;
