@@ -4,6 +4,8 @@
 // side by side in one run, at the same integration tolerance (the exact law's default rtol 1e-12).
 // Counters: points, cont_ms, march_ms, time_ratio = march/cont, cont_rhs, march_rhs, rhs_ratio,
 // march_periods (total).
+// Scenes: Fig. 5 (left)'s rotating force (xi 1) and a 1-D Den Hartog case (xi 0.5), and both at
+// light damping (xi 0.02, xi 0.05), where marching needs hundreds of periods per Omega.
 // Run: build/bench/continuation_bench --benchmark_filter=. (Iterations(1): each row takes seconds).
 #include <benchmark/benchmark.h>
 
@@ -35,6 +37,21 @@ Scene line(double Omega) { // 1-D, xi 0.5, mu/beta 0.4 (two stops below Omega 0.
   s.system.mu_s = s.system.mu_k = 0.4;
   s.forcing.x = AxisForcing::harmonic(1.0, Omega, 0.0);
   s.run.model = Model::exact;
+  return s;
+}
+
+// The same two at light damping, where a transient lasts hundreds of periods (the case the
+// continuation is for): the circle at xi 0.02 (its transient decays like exp(-0.01 t) along the
+// orbit), the line at xi 0.05.
+Scene circle_light(double Omega) {
+  Scene s = circle(Omega);
+  s.system.xi_x = s.system.xi_y = 0.02;
+  return s;
+}
+
+Scene line_light(double Omega) {
+  Scene s = line(Omega);
+  s.system.xi_x = s.system.xi_y = 0.05;
   return s;
 }
 
@@ -119,8 +136,17 @@ void BM_FrequencyResponse_DenHartog(benchmark::State& st) {
   side_by_side(st, line);
 }
 
+void BM_FrequencyResponse_Circle_xi_0_02(benchmark::State& st) {
+  side_by_side(st, circle_light);
+}
+void BM_FrequencyResponse_DenHartog_xi_0_05(benchmark::State& st) {
+  side_by_side(st, line_light);
+}
+
 BENCHMARK(BM_FrequencyResponse_Circle)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrequencyResponse_DenHartog)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrequencyResponse_Circle_xi_0_02)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrequencyResponse_DenHartog_xi_0_05)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

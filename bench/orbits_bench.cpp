@@ -26,14 +26,14 @@ using namespace coulomb2d;
 constexpr double pi = std::numbers::pi;
 constexpr double rtol = 1e-11, target = 1e-10;
 
-Scene scene_of(double xi, double phi_y) {
+Scene scene_of(double xi, double phi_y, double Omega = 0.2) {
   Scene s;
   s.system.xi_x = xi;
   s.system.xi_y = xi;
   s.system.mu_s = 0.4;
   s.system.mu_k = 0.4;
-  s.forcing.x = AxisForcing::harmonic(0.5, 0.2, 0.0);
-  s.forcing.y = AxisForcing::harmonic(0.5, 0.2, phi_y);
+  s.forcing.x = AxisForcing::harmonic(0.5, Omega, 0.0);
+  s.forcing.y = AxisForcing::harmonic(0.5, Omega, phi_y);
   s.run.model = Model::exact;
   s.run.rtol = rtol;
   return s;
@@ -126,6 +126,32 @@ BENCHMARK_CAPTURE(side_by_side, stick_slip_xi_0_05_chunk_1, scene_of(0.05, 0.25 
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(side_by_side, stick_slip_xi_0_05_chunk_5, scene_of(0.05, 0.25 * pi), 5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// The circle at xi 0.02 over Omega: the march needs ~ln(1e10)/(-ln rho) periods (rho the
+// spectral radius, ~exp(-xi T/2) along the orbit), the orbit solver a fixed number (3 marching,
+// 3-4 Newton maps, 1 description): the ratio grows with the number of periods a transient lasts.
+BENCHMARK_CAPTURE(side_by_side, circle_xi_0_02_Omega_0_5_chunk_5, scene_of(0.02, -0.5 * pi, 0.5), 5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(side_by_side, circle_xi_0_02_Omega_1_chunk_5, scene_of(0.02, -0.5 * pi, 1.0), 5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(side_by_side, circle_xi_0_02_Omega_2_chunk_5, scene_of(0.02, -0.5 * pi, 2.0), 5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+// The slowest stick-slip transient found on a 540-point orbit sweep at xi 0.05 (Omega 0.1 ... 1.2,
+// mu_k 0.15 ... 0.35, mu_s 0.45, 0.6, phi_y 0.3 ... 1.3; Fig. 6's beta 0.5): Omega 0.1, mu_k
+// 0.25, mu_s 0.6, phi_y 0.3, spectral radius 0.738 (two full stops per period collapse the state:
+// on every other stick-slip point it was below 0.70).
+Scene slow_stick_slip() {
+  Scene s = scene_of(0.05, 0.3, 0.1);
+  s.system.mu_k = 0.25;
+  s.system.mu_s = 0.6;
+  return s;
+}
+BENCHMARK_CAPTURE(side_by_side, stick_slip_slowest_xi_0_05_chunk_5, slow_stick_slip(), 5)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
