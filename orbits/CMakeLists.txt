@@ -8,5 +8,6 @@ target_compile_features(coulomb2d_orbits PUBLIC cxx_std_20)
 target_include_directories(coulomb2d_orbits PUBLIC
                            $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(coulomb2d_orbits PUBLIC coulomb2d::solver nlohmann_json::nlohmann_json
-                      PRIVATE coulomb2d_warnings $<BUILD_INTERFACE:Eigen3::Eigen>)
+                      PRIVATE coulomb2d_warnings $<BUILD_INTERFACE:Eigen3::Eigen>
+                              $<BUILD_INTERFACE:Boost::headers>)
 coulomb2d_install_library(coulomb2d_orbits NAME orbits HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/include)

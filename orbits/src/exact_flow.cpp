@@ -23,6 +23,9 @@
 //  - breakaway at t_b, h = |F(t) - q_s|^2 - mu_s^2: dt_b = F_in.dq/(F_in.F'), dv+ = -a_b dt_b with
 //    a_b = F_in - mu_k F_in/|F_in| the acceleration just after (zero when mu_s = mu_k).
 #include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -103,6 +106,33 @@ struct SlideT {
   }
 };
 
+/// The slide with its variation Y (x' = f, Y' = J Y) by odeint's explicit Runge-Kutta-Fehlberg
+/// 7(8), for the steps where the friction Jacobian is not stiff (h mu_k <= 0.5 |v|, the scene's
+/// event solver's rule): the state and the 16 entries of Y in one vector. The same scheme
+/// applied to the variational equations is the exact derivative of the discrete step (at the
+/// step sizes taken), as Radau's D is of its own.
+using Aug = std::array<double, 20>;
+
+struct AugSlide {
+  const SlideT* sys;
+  bool jac;
+  void operator()(const Aug& u, Aug& du, double t) const {
+    Vec4 y, dy;
+    for (int i = 0; i < 4; ++i) y[i] = u[i];
+    sys->f(t, y, dy);
+    for (int i = 0; i < 4; ++i) du[i] = dy[i];
+    if (!jac) {
+      std::fill(du.begin() + 4, du.end(), 0.0);
+      return;
+    }
+    M4 J;
+    sys->jac_exact(t, y, J);
+    const Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> Y(u.data() + 4);
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> dY(du.data() + 4);
+    dY.noalias() = J * Y;
+  }
+};
+
 /// The slide in sigma (dt/dsigma = |v|) with the polar velocity: w = (t, qx, qy, l, th).
 struct SlideSigma {
   const Scene* scene;
@@ -173,7 +203,8 @@ public:
       : scene_(scene), sy_(scene.system), jac_(tol.jacobian),
         // the tolerance transformation of the solver's Radau5 (radau5.hpp): a global error ~ rtol
         rtol_(0.2 * std::pow(tol.rtol, 0.8)), atol_(rtol_ * tol.atol / tol.rtol),
-        rho_stop_factor_(std::min(1e-13, 0.01 * tol.rtol)), h_out_(exact::output_step(scene)) {}
+        rho_stop_factor_(std::min(1e-13, 0.01 * tol.rtol)), h_out_(exact::output_step(scene)),
+        rtol_in_(tol.rtol), atol_in_(tol.atol) {}
 
   PeriodMapResult run(double t0, const State& s, double duration) {
     res_.solver = "orbits/exact-2d";
@@ -295,6 +326,29 @@ private:
       }
       Vec4 x1;
       M4 D;
+      if (sp0 > 0.0 && hs * sy_.mu_k <= explicit_limit * sp0) { // not stiff: rkf78
+        const auto e = explicit_step(sys, hs, x1, D);
+        if (!e.accepted) {
+          h = e.h_next;
+          if (!(h > 1e-14 * std::max(1.0, std::abs(t_))))
+            return failed("step size underflow at t = " + std::to_string(t_));
+          continue;
+        }
+        const Vec2 v1{x1[2], x1[3]};
+        if (dot(v1, v0) <= 0.0) { // the step crossed a stop: approach in sigma
+          radau.reset();
+          const SlideEnd end = approach_sigma();
+          if (end != SlideEnd::end || t_ >= t_end_) return end;
+          continue;
+        }
+        x_ = x1;
+        if (jac_) Y_ = D * Y_;
+        t_ = to_end ? t_end_ : t_ + hs;
+        h = e.h_next;
+        h_t_ = std::min(h, 8.0 * h_out_);
+        radau.reset();
+        continue;
+      }
       const auto r = radau.try_step(t_, x_, hs, x1, jac_ ? &D : nullptr);
       if (!r.accepted) {
         h = r.h_next;
@@ -491,7 +545,51 @@ private:
     return SlideEnd::stop;
   }
 
+  struct ExplicitResult {
+    bool accepted;
+    double h_next;
+  };
+  // One rkf78 step of h from (t_, x_) with the step's own variation D (Y over the step from the
+  // identity), the error of the state alone weighted as Radau's (SlideT::weights) at the scene's
+  // rtol (not Radau's transformed one: rkf78's estimate is of its own order).
+  ExplicitResult explicit_step(const SlideT& sys, double h, Vec4& x1, M4& D) {
+    Aug u{}, err{};
+    for (int i = 0; i < 4; ++i) u[i] = x_[i];
+    if (jac_)
+      for (int i = 0; i < 4; ++i) u[4 + 5 * i] = 1.0;
+    SlideT tight = sys;
+    tight.rtol = rtol_in_;
+    tight.atol = atol_in_;
+    const AugSlide aug{&tight, jac_};
+    rkf78_.do_step(aug, u, t_, h, err);
+    counters_.rhs_calls += 13;
+    Vec4 y1, e;
+    for (int i = 0; i < 4; ++i) {
+      y1[i] = u[i];
+      e[i] = err[i];
+    }
+    const Vec4 w = tight.weights(x_, y1);
+    double en = 0.0;
+    for (int i = 0; i < 4; ++i) en = std::max(en, std::abs(e[i]) * w[i]);
+    if (!std::isfinite(en)) {
+      ++counters_.rejected;
+      return {false, 0.25 * h};
+    }
+    const double grow = en > 0.0 ? 0.9 * std::pow(en, -1.0 / 8.0) : 5.0;
+    if (en > 1.0) {
+      ++counters_.rejected;
+      return {false, h * std::max(0.2, grow)};
+    }
+    ++counters_.steps;
+    x1 = y1;
+    if (jac_)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) D(i, j) = u[4 + 4 * i + j];
+    return {true, h * std::min(5.0, grow)};
+  }
+
   static constexpr double eps = std::numeric_limits<double>::epsilon();
+  static constexpr double explicit_limit = 0.5; // h mu_k / |v| at most: explicit steps
   static constexpr double approach = 2.0;
   static constexpr std::int64_t step_budget = 5'000'000;
 
@@ -499,6 +597,8 @@ private:
   const System& sy_;
   bool jac_;
   double rtol_, atol_, rho_stop_factor_, h_out_;
+  double rtol_in_, atol_in_; // as asked (rkf78's steps)
+  boost::numeric::odeint::runge_kutta_fehlberg78<Aug> rkf78_;
   double t_ = 0.0, t_end_ = 0.0;
   Vec4 x_;
   Sens4 Y_;
