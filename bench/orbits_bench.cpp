@@ -155,4 +155,23 @@ BENCHMARK_CAPTURE(side_by_side, stick_slip_slowest_xi_0_05_chunk_5, slow_stick_s
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
+// A 1-D two-stop orbit near its flip (beta 1 along x, xi 0.05, mu_k 0.3, mu_s 0.6, Omega 0.52:
+// the in-line multiplier -0.94 on a 51-point orbit sweep over Omega 0.3 ... 0.8; it passes -1
+// near 0.53, as in Shaw's case): the slowest 1-D stick-slip transient found. The march is the
+// 1-D closed-form solver; the orbit solver's cost includes its transverse probes (eight 2-D
+// flows: the line orbit's directional information, docs/orbits.md).
+Scene near_flip_1d() {
+  Scene s;
+  s.system.xi_x = s.system.xi_y = 0.05;
+  s.system.mu_k = 0.3;
+  s.system.mu_s = 0.6;
+  s.forcing.x = AxisForcing::harmonic(1.0, 0.52, 0.0);
+  s.run.model = Model::exact;
+  s.run.rtol = rtol;
+  return s;
+}
+BENCHMARK_CAPTURE(side_by_side, stick_slip_1d_near_flip_xi_0_05_chunk_5, near_flip_1d(), 5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
 BENCHMARK_MAIN();
