@@ -289,6 +289,10 @@ std::string special_kind(const SpecialPoint& s, const OrbitPoint& lo, const Orbi
   case SpecialKind::branch:
     return "branch_point";
   case SpecialKind::test: {
+    // A crossing whose refined bracket also changes the number of stops: the multipliers jump
+    // across the unit circle with the orbit's structure (Shaw's orbit at Omega 0.6325: radius
+    // 1.64 -> 0.09 where a stop ceases to stick), no multiplier passes through it.
+    if (lo.stops_per_period != hi.stops_per_period) return "nonsmooth_crossing";
     // the multiplier nearest the unit circle on the bracket's unstable side
     const OrbitPoint& u = lo.spectral_radius > hi.spectral_radius ? lo : hi;
     if (u.multipliers.empty()) return "unit_multiplier";

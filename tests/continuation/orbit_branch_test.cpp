@@ -205,5 +205,28 @@ TEST(OrbitBranch, ShawsTwoStopOrbitLosesStabilityWhereTheClosedFormMapSays) {
   EXPECT_FALSE(b.points.back().stable);
 }
 
+TEST(OrbitBranch, AJumpAcrossTheUnitCircleAtAStopChangeIsNonsmooth) {
+  // Shaw's symmetric orbit from Omega 0.5 to 0.64: where a stop ceases to stick (0.63253) the
+  // spectral radius jumps from 1.64 to 0.09 with the stop count (2 -> 1); that is no multiplier
+  // passing through the unit circle (once labelled unit_multiplier, a fold-type loss).
+  OrbitBranchOptions o;
+  o.from = 0.5;
+  o.to = 0.64;
+  const OrbitBranch b = continue_orbits([](double Om) { return line_scene(Om, 0.1, 0.3, 0.6); }, o);
+  ASSERT_TRUE(b.complete) << b.message;
+  const OrbitSpecialPoint* stops = nullptr;
+  for (const auto& sp : b.special_points)
+    if (sp.kind == "stop_count" && !stops) stops = &sp;
+  ASSERT_NE(stops, nullptr);
+  int nonsmooth = 0;
+  for (const auto& sp : b.special_points) {
+    if (std::abs(sp.param - stops->param) > 1e-7) continue;
+    EXPECT_NE(sp.kind, "unit_multiplier") << sp.param;
+    EXPECT_NE(sp.kind, "period_doubling") << sp.param;
+    nonsmooth += sp.kind == "nonsmooth_crossing";
+  }
+  EXPECT_EQ(nonsmooth, 1);
+}
+
 } // namespace
 } // namespace coulomb2d::continuation
