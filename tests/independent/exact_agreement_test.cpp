@@ -3,6 +3,8 @@
 // stick-slip scenes (fixed seeds; a larger set under the label slow: slow/).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -36,6 +38,44 @@ TEST(ExactAgreement, StaticAboveKinetic) {
   s.run.periods = 6;
   const auto g = test::expect_agreement(s, "fig6 mu_s 0.5 mu_k 0.35");
   EXPECT_GT(g.sticks, 4u);
+}
+
+TEST(ExactAgreement, ATurningStopFarFromItsForce) {
+  // A free slide across the spring's pull: q = (0.05, 0), v = (0, 0.3), no forcing, mu 0.4. At
+  // the stop |F_in| = |q| ~ 0.06 << mu_k, so the direction relaxes towards F_in only like
+  // (t* - t)^0.15 and still makes a large angle with it when the speed is small: the stop's
+  // extrapolation must bound the error of that turning (with the turning term dropped from its
+  // bound, mutant stop-error-without-turning, it extrapolates early). The event solver at rtol
+  // 1e-12 against the reference at 1e-13: the solver's stop time carries its velocity error over
+  // the deceleration rate, ~1e-14/0.35 = 3e-14, and the position ~1e-14: 3e-12 and 1e-12 allow
+  // 100x (measured 1.2e-14, 1.4e-14 and 8e-15; the mutant: 1.8e-9, 1.2e-10).
+  for (const double xi : {0.0, 0.3}) {
+    Scene s;
+    s.system.xi_x = s.system.xi_y = xi;
+    s.system.mu_s = s.system.mu_k = 0.4;
+    s.forcing.x = AxisForcing::harmonic(0.0, 1.0, 0.0);
+    s.forcing.y = AxisForcing::harmonic(0.0, 1.0, 0.0);
+    s.start = {0.05, 0.0, 0.0, 0.3};
+    s.run.duration = 2.0;
+    const Solution a = test::run_exact(s, 1e-12);
+    ASSERT_TRUE(a.ok()) << a.message;
+    independent::Options o;
+    o.rtol = 1e-13;
+    const independent::Orbit r = independent::integrate(s, 2.0, o);
+    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_FALSE(a.events.empty());
+    ASSERT_FALSE(r.events.empty());
+    const Event& e = a.events.front();
+    const independent::Event& f = r.events.front();
+    ASSERT_EQ(e.kind, EventKind::stop);
+    ASSERT_EQ(f.kind, independent::EventKind::stop);
+    std::printf("[turning stop xi %.1f] dt %.3g dq %.3g (reference estimate %.3g)\n", xi,
+                std::abs(e.t - f.t), std::hypot(e.position.x - f.x, e.position.y - f.y),
+                r.error_estimate.event_time);
+    EXPECT_NEAR(e.t, f.t, 3e-12) << "xi " << xi;
+    EXPECT_NEAR(e.position.x, f.x, 1e-12) << "xi " << xi;
+    EXPECT_NEAR(e.position.y, f.y, 1e-12) << "xi " << xi;
+  }
 }
 
 TEST(ExactAgreement, UnequalDampingAndFrequencies) {
