@@ -17,6 +17,9 @@
 //    |F_in|) to the direction of F_in, and t, q converge exponentially to (t*, q*). The
 //    variations converge with them; the last piece below |v| = rho_stop is the first-order
 //    extrapolation t* = t + |v|/r, q* = q + |v|^2/(2 r) e, differentiated.
+// Mid-slide, where the friction term is not stiff (h mu_k <= 0.5 |v|, the event solver's rule),
+// the state and its variation take explicit Runge-Kutta-Fehlberg 7(8) steps (odeint) at the
+// asked rtol; Radau IIA takes the steps near rest and the approach in sigma.
 // Events and their saltation matrices S = I + (f+ - f-) grad h^T / (dh/dt):
 //  - stop: the stuck state (q*, 0) collapses every nearby state onto the nearby stop position:
 //    the variation becomes (dq*, 0) (two zero columns: two multipliers exactly 0 on an orbit);
