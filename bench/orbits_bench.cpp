@@ -77,13 +77,14 @@ March march(const Scene& scene, double T, int chunk) {
   return m;
 }
 
-void side_by_side(benchmark::State& st, const Scene& scene, int chunk) {
+void side_by_side(benchmark::State& st, const Scene& scene, int chunk, bool probes = true) {
   const double T = statistics_period(scene).value();
   for (auto _ : st) {
     const auto t0 = std::chrono::steady_clock::now();
     orbits::OrbitOptions o;
     o.residual_tolerance = target;
     o.samples = false;
+    if (!probes) o.transverse_sizes = {}; // a line orbit's 2-D probes not asked
     const orbits::PeriodicOrbit orb = orbits::periodic_orbit(scene, o);
     const auto t1 = std::chrono::steady_clock::now();
     const March m = march(scene, T, chunk);
@@ -171,6 +172,12 @@ Scene near_flip_1d() {
   return s;
 }
 BENCHMARK_CAPTURE(side_by_side, stick_slip_1d_near_flip_xi_0_05_chunk_5, near_flip_1d(), 5)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+// The same without the transverse probes (OrbitOptions::transverse_sizes empty): the in-line orbit
+// and its in-line multipliers only, what the 1-D scene itself asks.
+BENCHMARK_CAPTURE(side_by_side, stick_slip_1d_near_flip_xi_0_05_no_probes_chunk_5, near_flip_1d(),
+                  5, false)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
