@@ -280,9 +280,9 @@ int reproduce_frf(const ReproOptions& options) {
       continuation::continue_orbits([](double Om) { return line_scene(Om, 0.1, 0.3, 0.6); }, os);
   // Not a check: at the loss of stability the symmetric branch meets the unsymmetric pair (a
   // subcritical pitchfork, reproductions/shaw); the corrector may take either branch. Measured:
-  // at this step it takes the pair, reports a fold at Omega* (the pair turns back) and follows
-  // the (unstable) pair back to where one of its stops ceases to stick (shaw: 0.5928196), where
-  // the branch stops with the reason.
+  // at step 0.02 it stays on the symmetric branch; at 0.004 (--full) it takes the pair, reports a
+  // fold at Omega* (the pair turns back) and follows the (unstable) pair back to where one of its
+  // stops ceases to stick (shaw: 0.5928196), where the branch stops with the reason.
   res.note("Shaw's branch: " +
            std::string(shaw.complete ? "complete" : "stopped: " + shaw.message));
   const continuation::OrbitSpecialPoint* loss = nullptr;
