@@ -329,32 +329,21 @@ private:
       }
       Vec4 x1;
       M4 D;
-      if (sp0 > 0.0 && hs * sy_.mu_k <= explicit_limit * sp0) { // not stiff: rkf78
+      // not stiff: rkf78 (explicit_step); else Radau IIA
+      const bool expl = sp0 > 0.0 && hs * sy_.mu_k <= explicit_limit * sp0;
+      bool accepted = false;
+      double h_next = h;
+      if (expl) {
         const auto e = explicit_step(sys, hs, x1, D);
-        if (!e.accepted) {
-          h = e.h_next;
-          if (!(h > 1e-14 * std::max(1.0, std::abs(t_))))
-            return failed("step size underflow at t = " + std::to_string(t_));
-          continue;
-        }
-        const Vec2 v1{x1[2], x1[3]};
-        if (dot(v1, v0) <= 0.0) { // the step crossed a stop: approach in sigma
-          radau.reset();
-          const SlideEnd end = approach_sigma();
-          if (end != SlideEnd::end || t_ >= t_end_) return end;
-          continue;
-        }
-        x_ = x1;
-        if (jac_) Y_ = D * Y_;
-        t_ = to_end ? t_end_ : t_ + hs;
-        h = e.h_next;
-        h_t_ = std::min(h, 8.0 * h_out_);
-        radau.reset();
-        continue;
+        accepted = e.accepted;
+        h_next = e.h_next;
+      } else {
+        const auto r = radau.try_step(t_, x_, hs, x1, jac_ ? &D : nullptr);
+        accepted = r.accepted;
+        h_next = r.h_next;
       }
-      const auto r = radau.try_step(t_, x_, hs, x1, jac_ ? &D : nullptr);
-      if (!r.accepted) {
-        h = r.h_next;
+      if (!accepted) {
+        h = h_next;
         if (!(h > 1e-14 * std::max(1.0, std::abs(t_))))
           return failed("step size underflow at t = " + std::to_string(t_));
         continue;
@@ -369,8 +358,9 @@ private:
       x_ = x1;
       if (jac_) Y_ = D * Y_;
       t_ = to_end ? t_end_ : t_ + hs;
-      h = r.h_next;
+      h = h_next;
       h_t_ = std::min(h, 8.0 * h_out_);
+      if (expl) radau.reset(); // (its predicted stages belong to its own last step)
     }
     return SlideEnd::end;
   }
