@@ -201,6 +201,11 @@ public:
     return orb;
   }
 
+  static std::string not_found(double p, const orbits::PeriodicOrbit& orb) {
+    return "the orbit solver at p = " + num(p) + ": " + std::string(orbits::to_string(orb.status)) +
+           ", " + orb.message;
+  }
+
   Observation observe(const Vector& u, double p) override {
     Observation ob;
     const At a = at(p);
@@ -210,8 +215,7 @@ public:
     }
     orbits::PeriodicOrbit orb = orbit_at(a, u, p);
     if (!orb.converged) {
-      ob.message = "the orbit solver at p = " + num(p) + ": " +
-                   std::string(orbits::to_string(orb.status)) + ", " + orb.message;
+      ob.message = not_found(p, orb);
       return ob;
     }
     OrbitPoint pt;
@@ -232,8 +236,7 @@ public:
     }
     const orbits::PeriodicOrbit orb = orbit_at(a, guess, p);
     if (!orb.converged) {
-      why = "the orbit solver at p = " + num(p) + ": " +
-            std::string(orbits::to_string(orb.status)) + ", " + orb.message;
+      why = not_found(p, orb);
       return std::nullopt;
     }
     return pack(orb.section_state, a);

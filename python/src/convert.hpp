@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "coulomb2d/scene_file.hpp"
+#include "coulomb2d/solution.hpp"
 
 namespace coulomb2d::python {
 
@@ -35,6 +37,11 @@ struct SceneDoc {
   /// A copy with `more` overrides applied after these (a later value of a key wins).
   SceneDoc with(const SceneOverrides& more) const;
 };
+
+/// The samples' t, x, y, vx, vy as float64 arrays, put into d under those names in that order.
+void put_state_columns(py::dict& d, const std::vector<Sample>& s);
+/// The samples' modes as an int8 array (0 slip, 1 stick).
+py::object mode_column(const std::vector<Sample>& s);
 
 void bind_scene(py::module_& m);
 void bind_solve(py::module_& m);

@@ -21,31 +21,9 @@ namespace {
 // The orbit over one period from t0 (PeriodicOrbit::samples, the scene's own solver) as float64
 // arrays t, x, y, vx, vy and mode (int8: 0 slip, 1 stick); two rows with the same t mark a switch.
 py::dict trajectory(const std::vector<Sample>& s) {
-  const auto n = static_cast<py::ssize_t>(s.size());
-  py::array_t<double> t(n), x(n), y(n), vx(n), vy(n);
-  py::array_t<std::int8_t> mode(n);
-  auto wt = t.mutable_unchecked<1>();
-  auto wx = x.mutable_unchecked<1>();
-  auto wy = y.mutable_unchecked<1>();
-  auto wvx = vx.mutable_unchecked<1>();
-  auto wvy = vy.mutable_unchecked<1>();
-  auto wm = mode.mutable_unchecked<1>();
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const Sample& p = s[static_cast<std::size_t>(i)];
-    wt(i) = p.t;
-    wx(i) = p.state[ix];
-    wy(i) = p.state[iy];
-    wvx(i) = p.state[ivx];
-    wvy(i) = p.state[ivy];
-    wm(i) = static_cast<std::int8_t>(p.mode);
-  }
   py::dict d;
-  d["t"] = t;
-  d["x"] = x;
-  d["y"] = y;
-  d["vx"] = vx;
-  d["vy"] = vy;
-  d["mode"] = mode;
+  put_state_columns(d, s);
+  d["mode"] = mode_column(s);
   return d;
 }
 

@@ -60,28 +60,41 @@ template <class F> Array column(std::size_t n, F f) {
   return a;
 }
 
-py::dict steps(const Run& r) {
-  const auto& s = r.sol.samples;
+} // namespace
+
+void put_state_columns(py::dict& d, const std::vector<Sample>& s) {
   const std::size_t n = s.size();
-  py::dict d;
   d["t"] = column(n, [&](std::size_t i) { return s[i].t; });
   d["x"] = column(n, [&](std::size_t i) { return s[i].state[ix]; });
   d["y"] = column(n, [&](std::size_t i) { return s[i].state[iy]; });
   d["vx"] = column(n, [&](std::size_t i) { return s[i].state[ivx]; });
   d["vy"] = column(n, [&](std::size_t i) { return s[i].state[ivy]; });
+}
+
+py::object mode_column(const std::vector<Sample>& s) {
+  py::array_t<std::int8_t> mode(static_cast<py::ssize_t>(s.size()));
+  auto md = mode.mutable_unchecked<1>();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    md(static_cast<py::ssize_t>(i)) = static_cast<std::int8_t>(s[i].mode);
+  return mode;
+}
+
+namespace {
+
+py::dict steps(const Run& r) {
+  const auto& s = r.sol.samples;
+  const std::size_t n = s.size();
+  py::dict d;
+  put_state_columns(d, s);
   Array friction({static_cast<py::ssize_t>(n), py::ssize_t{2}});
   auto f = friction.mutable_unchecked<2>();
-  py::array_t<std::int8_t> mode(static_cast<py::ssize_t>(n));
-  auto md = mode.mutable_unchecked<1>();
   for (std::size_t i = 0; i < n; ++i) {
-    const auto k = static_cast<py::ssize_t>(i);
-    f(k, 0) = s[i].friction.x;
-    f(k, 1) = s[i].friction.y;
-    md(k) = static_cast<std::int8_t>(s[i].mode);
+    f(static_cast<py::ssize_t>(i), 0) = s[i].friction.x;
+    f(static_cast<py::ssize_t>(i), 1) = s[i].friction.y;
   }
   d["friction"] = friction;
   d["theta"] = column(n, [&](std::size_t i) { return s[i].theta; });
-  d["mode"] = mode;
+  d["mode"] = mode_column(s);
   return d;
 }
 

@@ -260,7 +260,11 @@ Scene with_model(Scene scene, Model model, std::optional<double> alpha) {
   return scene;
 }
 
-Run run(const std::string& label, const Scene& scene, double keep_periods) {
+namespace {
+
+// The run of `scene` by `solver` with the last keep_periods statistics periods recorded, timed.
+Run run_with(Solution (*solver)(const Scene&, const SolveOptions&), const std::string& label,
+             const Scene& scene, double keep_periods) {
   Run r;
   r.label = label;
   r.scene = scene;
@@ -268,26 +272,22 @@ Run run(const std::string& label, const Scene& scene, double keep_periods) {
   const double T = statistics_period(scene).value_or(run_duration(scene));
   o.record_from = std::max(0.0, run_duration(scene) - keep_periods * T);
   const auto t0 = std::chrono::steady_clock::now();
-  r.sol = solve(scene, o);
+  r.sol = solver(scene, o);
   r.seconds = seconds_since(t0);
   r.an = analyse(scene, r.sol);
   return r;
 }
 
+} // namespace
+
+Run run(const std::string& label, const Scene& scene, double keep_periods) {
+  return run_with(&solve, label, scene, keep_periods);
+}
+
 Run run_event_2d(const std::string& label, Scene scene, double keep_periods) {
   scene.run.model = Model::exact;
   scene.run.method = Method::event;
-  Run r;
-  r.label = label;
-  r.scene = scene;
-  SolveOptions o;
-  const double T = statistics_period(scene).value_or(run_duration(scene));
-  o.record_from = std::max(0.0, run_duration(scene) - keep_periods * T);
-  const auto t0 = std::chrono::steady_clock::now();
-  r.sol = solve_exact_event(scene, o);
-  r.seconds = seconds_since(t0);
-  r.an = analyse(scene, r.sol);
-  return r;
+  return run_with(&solve_exact_event, label, scene, keep_periods);
 }
 
 FrictionAt friction_at(const Scene& scene, double t, const State& s) {

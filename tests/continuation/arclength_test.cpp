@@ -11,11 +11,23 @@
 namespace coulomb2d::continuation {
 namespace {
 
-// The S curve u^3 - 3u - p = 0: folds at (u, p) = (-1, 2) and (1, -2). Label: u > 0.5 (changes
-// at p = 0.125 - 1.5 = -1.375); test: u (zero at p = 0).
-class SCurve : public Problem {
+// The toy problems' common parts: one unknown, a residual tolerance of 1e-13, an observation
+// without label or tests.
+class ScalarProblem : public Problem {
 public:
   int dimension() const override { return 1; }
+  double residual_tolerance(const Vector&, double) const override { return 1e-13; }
+  Observation observe(const Vector&, double) override {
+    Observation o;
+    o.ok = true;
+    return o;
+  }
+};
+
+// The S curve u^3 - 3u - p = 0: folds at (u, p) = (-1, 2) and (1, -2). Label: u > 0.5 (changes
+// at p = 0.125 - 1.5 = -1.375); test: u (zero at p = 0).
+class SCurve : public ScalarProblem {
+public:
   Evaluation evaluate(const Vector& u, double p, Derivatives d) override {
     ++calls;
     Evaluation e;
@@ -24,7 +36,6 @@ public:
     if (d != Derivatives::none) e.jacobian = {3.0 * u[0] * u[0] - 3.0, -1.0};
     return e;
   }
-  double residual_tolerance(const Vector&, double) const override { return 1e-13; }
   Observation observe(const Vector& u, double) override {
     Observation o;
     o.ok = true;
@@ -67,21 +78,14 @@ TEST(Arclength, PassesBothFoldsOfTheSCurveAndRefinesThem) {
 
 // u^2 = 1 - p: a fold at p = 1, after which the branch (u < 0) returns towards p = from: not
 // complete, and it says so.
-class Parabola : public Problem {
+class Parabola : public ScalarProblem {
 public:
-  int dimension() const override { return 1; }
   Evaluation evaluate(const Vector& u, double p, Derivatives d) override {
     Evaluation e;
     e.ok = true;
     e.residual = {u[0] * u[0] - (1.0 - p)};
     if (d != Derivatives::none) e.jacobian = {2.0 * u[0], 1.0};
     return e;
-  }
-  double residual_tolerance(const Vector&, double) const override { return 1e-13; }
-  Observation observe(const Vector&, double) override {
-    Observation o;
-    o.ok = true;
-    return o;
   }
 };
 
@@ -102,9 +106,8 @@ TEST(Arclength, ABranchThatTurnsBackIsNotComplete) {
 
 // A problem that fails beyond p = 0.5 (as an orbit that ceases to exist): the branch stops there
 // with the reason, never reaching `to`.
-class Ends : public Problem {
+class Ends : public ScalarProblem {
 public:
-  int dimension() const override { return 1; }
   Evaluation evaluate(const Vector& u, double p, Derivatives d) override {
     Evaluation e;
     if (p > 0.5) {
@@ -115,12 +118,6 @@ public:
     e.residual = {u[0] - p};
     if (d != Derivatives::none) e.jacobian = {1.0, -1.0};
     return e;
-  }
-  double residual_tolerance(const Vector&, double) const override { return 1e-13; }
-  Observation observe(const Vector&, double) override {
-    Observation o;
-    o.ok = true;
-    return o;
   }
 };
 
