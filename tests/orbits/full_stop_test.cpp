@@ -62,7 +62,9 @@ TEST(FullStop, AStopAtTheWindowStartIsCountedOnce) {
     const auto orb = orbits::periodic_orbit(s);
     ASSERT_TRUE(orb.converged) << orb.message;
     EXPECT_EQ(orb.stops_per_period, 2.0) << "phase shift " << shift;
-    EXPECT_NEAR(orb.stick_fraction, ts.stick_fraction, 1e-8) << "phase shift " << shift;
+    // both sides' stop and breakaway times carry ~1e-13 (rtol 1e-12 over T = 12.6): measured
+    // 8e-15, 9.5e-15, 1.5e-16
+    EXPECT_NEAR(orb.stick_fraction, ts.stick_fraction, 1e-12) << "phase shift " << shift;
   }
 }
 
