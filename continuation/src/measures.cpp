@@ -1,6 +1,6 @@
-// One period of an orbit measured from its samples (orbit_branch.hpp, measure_orbit): the slip
-// path length and the energy balance by Gauss-Legendre quadrature of the dense output on each
-// sample interval (never across a switch), the phase lag from the first maximum of x.
+// One period of an orbit measured (orbit_branch.hpp, measure_orbit): the slip path length and the
+// energy balance from the orbit's own (PeriodicOrbit::energy), the phase lag from the first
+// maximum of x on its samples.
 #include <cmath>
 #include <numbers>
 
@@ -12,16 +12,6 @@ namespace coulomb2d::continuation {
 namespace {
 
 constexpr double two_pi = 2.0 * std::numbers::pi;
-
-// Five-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 9.
-constexpr double gl_x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                            0.9061798459386640};
-constexpr double gl_w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                            0.4786286704993665, 0.2369268850561891};
-
-double energy(const State& s) {
-  return 0.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + s[3] * s[3]);
-}
 
 // The forcing axis that sets the phase: x when it is one harmonic, else y (nullopt: neither).
 struct PhaseRef {
@@ -97,33 +87,18 @@ void measure_orbit(const Scene& scene, const orbits::PeriodicOrbit& orbit, Orbit
     p.energy_residual = p.phase = NAN;
     return;
   }
-  double L = 0.0, work = 0.0, visc = 0.0, radius = 0.0;
-  const System& sys = scene.system;
-  for (std::size_t i = 0; i + 1 < S.size(); ++i) {
-    const Sample &a = S[i], &b = S[i + 1];
-    if (!(b.t > a.t)) continue; // a switch
-    const double half = 0.5 * (b.t - a.t), mid = 0.5 * (a.t + b.t);
-    for (int k = 0; k < 5; ++k) {
-      const double t = mid + half * gl_x[k];
-      const State s = interpolate_in(a, b, t);
-      const Vec2 v = velocity(s);
-      const Vec2 F = scene.forcing.value(t);
-      L += gl_w[k] * half * norm(v);
-      work += gl_w[k] * half * dot(F, v);
-      visc += gl_w[k] * half * (sys.xi_x * v.x * v.x + sys.xi_y * v.y * v.y);
-      radius = std::max(radius, norm(position(s)));
-    }
-  }
-  p.max_radius = std::max(p.max_radius, radius);
-  p.slip_path_length = L;
+  // The period's energy balance (the orbit's, energy_balance: 5-point Gauss-Legendre on each
+  // sample interval, never across a switch).
+  const EnergyBalance& e = orbit.energy;
+  p.slip_path_length = e.slip_path;
   // Exact law: |F_mu| = mu_k while sliding, F_mu.v = 0 while stuck (v = 0): the friction work is
   // mu_k times the slip path. Xia's models have no such identity: their friction law's work.
   p.dissipation_per_period =
-      scene.run.model == Model::exact ? sys.mu_k * L : orbit.dissipation_per_period;
-  p.work_forcing = work;
-  p.viscous = visc;
-  p.delta_energy = energy(S.back().state) - energy(S.front().state);
-  p.energy_residual = work - visc - p.dissipation_per_period - p.delta_energy;
+      scene.run.model == Model::exact ? scene.system.mu_k * e.slip_path : e.friction;
+  p.work_forcing = e.work_forcing;
+  p.viscous = e.viscous;
+  p.delta_energy = e.delta_kinetic + e.delta_potential;
+  p.energy_residual = p.work_forcing - p.viscous - p.dissipation_per_period - p.delta_energy;
   p.phase = NAN;
   if (const auto ref = phase_reference(scene)) {
     const double t_x = first_maximum_time(S, ref->axis);

@@ -323,28 +323,21 @@ private:
       return;
     }
     out_.residual_solver = norm4(minus(sol.samples.back().state, x0));
-    const Analysis an = analyse(orb, sol);
+    AnalysisOptions ao;
+    ao.shape = false; // the orbit class is not part of an orbit's description
+    const Analysis an = analyse(orb, sol, ao);
     out_.stops_per_period = stops_once(an, sol.t_begin);
     out_.stick_fraction = an.stick_fraction;
     out_.max_abs_x = an.max_abs_x;
     out_.max_abs_y = an.max_abs_y;
+    out_.max_radius = an.max_radius;
     out_.full_stop = false;
     for (const StickInterval& k : an.stick_intervals)
       if (k.end > k.begin) out_.full_stop = true;
     out_.stick_intervals = sol.stick_intervals;
     out_.events = sol.events;
-    out_.dissipation_per_period = energy_balance(orb, sol, 0.0, Tk_).friction;
-    // max |q| on the dense output: 16 points per sample interval, the best refined by a parabola
-    double best = 0.0;
-    for (std::size_t i = 0; i + 1 < sol.samples.size(); ++i) {
-      const Sample &a = sol.samples[i], &b = sol.samples[i + 1];
-      if (!(b.t > a.t)) continue;
-      for (int j = 0; j <= 16; ++j) {
-        const double t = a.t + (b.t - a.t) * j / 16.0;
-        best = std::max(best, norm(position(interpolate_in(a, b, t))));
-      }
-    }
-    out_.max_radius = best;
+    out_.energy = energy_balance(orb, sol, 0.0, Tk_);
+    out_.dissipation_per_period = out_.energy.friction;
     if (o_.samples) out_.samples = sol.samples;
   }
 

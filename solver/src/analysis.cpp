@@ -65,6 +65,58 @@ double max_abs_coordinate(const Solution& sol, Interval w, int k) {
   return m;
 }
 
+// max |q| over the window: at the window ends and where d|q|^2/dt = 2 q.q' falls through zero
+// (a local maximum; a rise through zero is a minimum), located on the dense output by the
+// Illinois variant of regula falsi until |q.q'| <= 1e-13 |q| |q'| (|q| is then stationary to
+// round-off) or 30 steps. On a circle q.q' is round-off everywhere: every point is the maximum.
+double max_radius(const Solution& sol, Interval w) {
+  double m = 0.0;
+  for_each_interval(sol, w, [&](const Sample& a, const Sample& b, double t0, double t1) {
+    const auto at = [&](double t) { return interpolate_in(a, b, t); };
+    const auto rate = [](const State& s) { return dot(position(s), velocity(s)); };
+    const auto flat = [](const State& s) {
+      return std::abs(dot(position(s), velocity(s))) <=
+             1e-13 * norm(position(s)) * norm(velocity(s));
+    };
+    State sa = at(t0);
+    m = std::max({m, norm(position(sa)), norm(position(at(t1)))});
+    constexpr int sub = 4; // as for the coordinates: four sub-intervals separate the roots
+    double ta = t0, va = rate(sa);
+    for (int j = 1; j <= sub; ++j) {
+      const double tb = t0 + (t1 - t0) * j / sub;
+      const State sb = at(tb);
+      const double vb = rate(sb);
+      m = std::max(m, norm(position(sb)));
+      if (va > 0.0 && vb <= 0.0 && !flat(sa) && !flat(sb)) {
+        double lo = ta, hi = tb, flo = va, fhi = vb;
+        int side = 0;
+        for (int k = 0; k < 30 && hi > lo; ++k) {
+          const double t = (lo * fhi - hi * flo) / (fhi - flo);
+          const State s = at(t);
+          const double f = rate(s);
+          m = std::max(m, norm(position(s)));
+          if (flat(s)) break;
+          if (f > 0.0) {
+            lo = t;
+            flo = f;
+            if (side == -1) fhi *= 0.5;
+            side = -1;
+          } else {
+            hi = t;
+            fhi = f;
+            if (side == 1) flo *= 0.5;
+            side = 1;
+          }
+        }
+      }
+      ta = tb;
+      va = vb;
+      sa = sb;
+    }
+  });
+  return m;
+}
+
 // Maximal intervals inside the window where g(state) <= threshold, found on the dense output
 // (crossings refined by bisection), kept when at least min_length long.
 std::vector<Interval> below(const Solution& sol, Interval w,
@@ -260,7 +312,7 @@ std::string describe_window(const Scene& scene, const Solution& sol, const Analy
   return {};
 }
 
-Analysis analyse(const Scene& scene, const Solution& sol) {
+Analysis analyse(const Scene& scene, const Solution& sol, const AnalysisOptions& options) {
   Analysis an;
   an.period = statistics_period(scene);
   const double t1 = sol.t_end;
@@ -300,14 +352,20 @@ Analysis analyse(const Scene& scene, const Solution& sol) {
   an.max_abs_x = max_abs_coordinate(sol, w, 0);
   an.max_abs_y = max_abs_coordinate(sol, w, 1);
 
+  an.max_radius = max_radius(sol, w);
+
   // Positions over the window, evenly in time, for the orbit class.
-  constexpr int N = 2048;
-  std::vector<Vec2> pts;
-  pts.reserve(N + 1);
-  for (int j = 0; j <= N; ++j) pts.push_back(position(interpolate(sol, w.begin + W * j / N)));
-  const double scale = scene.forcing.x.amplitude_bound() + scene.forcing.y.amplitude_bound() +
-                       norm(position(scene.start)) + norm(velocity(scene.start));
-  an.shape = classify_orbit(pts, 1e-9 * scale);
+  if (options.shape) {
+    constexpr int N = 2048;
+    std::vector<Vec2> pts;
+    pts.reserve(N + 1);
+    for (int j = 0; j <= N; ++j) pts.push_back(position(interpolate(sol, w.begin + W * j / N)));
+    const double scale = scene.forcing.x.amplitude_bound() + scene.forcing.y.amplitude_bound() +
+                         norm(position(scene.start)) + norm(velocity(scene.start));
+    an.shape = classify_orbit(pts, 1e-9 * scale);
+  }
+  // the steadiness scale: the orbit's extent, or without the class max |q| (>= extent / 2)
+  const double extent = options.shape ? an.shape.extent : an.max_radius;
 
   // Periodic residual |state(t_end) - state(t_end - T)| and steadiness.
   if (an.period && t1 - T >= sol.t_begin) {
@@ -315,7 +373,7 @@ Analysis analyse(const Scene& scene, const Solution& sol) {
     double r2 = 0.0;
     for (int k = 0; k < 4; ++k) r2 += (a[k] - b[k]) * (a[k] - b[k]);
     an.steady_residual = std::sqrt(r2);
-    an.steady = an.steady_residual <= 1e-6 * (1.0 + an.shape.extent + vmax);
+    an.steady = an.steady_residual <= 1e-6 * (1.0 + extent + vmax);
   } else {
     an.steady_residual = nan;
   }

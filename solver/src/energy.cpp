@@ -41,8 +41,10 @@ EnergyBalance energy_balance(const Scene& scene, const Solution& sol, double t0,
     const Vec2 F = scene.forcing.value(t);
     b.work_forcing += w * dot(F, v);
     b.viscous += w * (sys.xi_x * v.x * v.x + sys.xi_y * v.y * v.y);
-    const double P = exact ? sys.mu_k * norm(v) : dot(xia_forces(xia, F, q, v).friction, v);
+    const double speed = norm(v);
+    const double P = exact ? sys.mu_k * speed : dot(xia_forces(xia, F, q, v).friction, v);
     b.friction += w * P;
+    b.slip_path += w * speed;
   };
   const auto& S = sol.samples;
   for (std::size_t i = 0; i + 1 < S.size(); ++i) {

@@ -64,6 +64,7 @@ struct Analysis {
   double steady_residual = 0.0; ///< |state(t_end) - state(t_end - T)|
   double max_abs_x = 0.0;       ///< located at the zeros of x' (dense output)
   double max_abs_y = 0.0;
+  double max_radius = 0.0; ///< max |q|, located at the zeros of q.q' (dense output)
   /// Stick intervals of the whole mass that intersect the window (exact: v == 0; smooth models:
   /// speed below the threshold for at least the minimum duration, see RunSettings).
   std::vector<StickInterval> stick_intervals;
@@ -87,7 +88,15 @@ struct Analysis {
   OrbitShape shape;
 };
 
-Analysis analyse(const Scene&, const Solution&);
+/// What analyse computes beyond the always-computed statistics.
+struct AnalysisOptions {
+  /// The orbit class (OrbitShape: 2049 positions and a conic fit, the costliest part). Without it
+  /// `shape` is left empty and `steady` takes max |q| for the orbit's extent (a caller that needs
+  /// only the statistics, e.g. the periodic-orbit solver's description of its orbit).
+  bool shape = true;
+};
+
+Analysis analyse(const Scene&, const Solution&, const AnalysisOptions& = {});
 /// One line saying which window the statistics describe, e.g. "the last period [1225.2, 1256.6]
 /// of 40 (T = 31.4159)" or "none: the run did not finish (step_budget at t = 7.99e5 of 1.26e6)".
 std::string describe_window(const Scene&, const Solution&, const Analysis&);

@@ -19,6 +19,7 @@ struct EnergyBalance {
   double delta_potential = 0.0; ///< |q(t1)|^2/2 - |q(t0)|^2/2
   double viscous = 0.0;         ///< int xi_x x'^2 + xi_y y'^2 dt
   double friction = 0.0;        ///< int F_mu . v dt (the law)
+  double slip_path = 0.0; ///< int |v| dt: the path length (exact law: friction = mu_k slip_path)
   /// work - (delta_kinetic + delta_potential + viscous + friction)
   double residual = 0.0;
   /// |work| + |delta_kinetic| + |delta_potential| + viscous + |friction|: the residual's scale

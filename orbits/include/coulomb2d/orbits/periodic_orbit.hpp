@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "coulomb2d/energy.hpp"
 #include "coulomb2d/orbits/period_map.hpp"
 #include "coulomb2d/scene.hpp"
 #include "coulomb2d/solution.hpp"
@@ -140,9 +141,12 @@ struct PeriodicOrbit {
   double stick_fraction = 0.0;
   bool full_stop = false; ///< a stick interval of positive length: two multipliers exactly 0
   double max_abs_x = 0.0, max_abs_y = 0.0;
-  double max_radius = 0.0;             ///< max |q|
+  double max_radius = 0.0;             ///< max |q| (at the zeros of q.q' on the dense output)
   double dissipation_per_period = 0.0; ///< friction work int F_mu.v dt over the period
-  std::vector<Sample> samples;         ///< the period from t0 (options.samples)
+  /// The energy balance over the period from t0 (energy_balance on the samples): the work of the
+  /// forcing, the viscous and friction work, the slip path and the residual of the balance.
+  EnergyBalance energy;
+  std::vector<Sample> samples; ///< the period from t0 (options.samples)
   std::vector<Event> events;
   std::vector<StickInterval> stick_intervals;
   OrbitStatsTotal stats;
