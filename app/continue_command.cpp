@@ -1,12 +1,12 @@
 // `coulomb2d continue SCENE.toml --param KEY[,KEY2] --from A --to B`: a branch of periodic orbits
 // followed in one scene parameter by pseudo-arclength continuation, with its special points
-// (issue 16, docs/continuation.md). The keys are applied as a sweep applies them (sweep::
-// scene_axis, point_scene: the scene reader validates every point, in one place).
+// (issue 16, docs/continuation.md). The arguments are checked by continuation::continue_input
+// (the Python module's coulomb2d.continue_branch calls it too): the keys are applied as a sweep
+// applies them (sweep::scene_axis, point_scene: the scene reader validates every point).
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
@@ -17,9 +17,9 @@
 
 #include "commands.hpp"
 #include "coulomb2d/continuation/branch_json.hpp"
+#include "coulomb2d/continuation/continue_input.hpp"
 #include "coulomb2d/continuation/orbit_branch.hpp"
 #include "coulomb2d/scene_file.hpp"
-#include "coulomb2d/sweep/point.hpp"
 #include "coulomb2d/sweep/sweep_file.hpp"
 
 namespace fs = std::filesystem;
@@ -44,24 +44,6 @@ std::string num(double v) {
   std::ostringstream s;
   s << std::setprecision(17) << v;
   return s.str();
-}
-
-std::vector<std::string> split_keys(const std::string& text) {
-  std::vector<std::string> keys;
-  std::size_t from = 0;
-  for (std::size_t comma;; from = comma + 1) {
-    comma = text.find(',', from);
-    keys.push_back(text.substr(from, comma == std::string::npos ? comma : comma - from));
-    if (comma == std::string::npos) break;
-  }
-  return keys;
-}
-
-// The message of a point's scene error from its key on (the point's TOML is re-written text).
-std::string from_key(const SceneError& e) {
-  const std::string w = e.what();
-  const std::size_t at = w.find(": " + e.key());
-  return at == std::string::npos ? w : w.substr(at + 2);
 }
 
 // --out FILE: its folder must exist and be writable; an existing FILE only with --overwrite, a
@@ -116,56 +98,30 @@ bool write_atomically(const fs::path& file, const std::string& text, std::string
 }
 
 int run_continue(const ContinueArgs& a) {
-  const std::vector<std::string> keys = split_keys(a.param);
-  sweep::Sweep axis;
+  // The keys, the numbers and both ends, checked by the function the Python module calls.
+  continuation::ContinueArguments args;
+  args.keys = continuation::split_keys(a.param);
+  args.from = a.from;
+  args.to = a.to;
+  args.step = a.step;
+  args.rtol = a.rtol;
+  args.max_points = a.max_points;
+  continuation::ContinueInput in;
   try {
-    axis = sweep::scene_axis(a.scene, keys, "--param");
+    in = continuation::continue_input(
+        [&](const std::vector<std::string>& keys, const std::string& flag) {
+          return sweep::scene_axis(a.scene, keys, flag);
+        },
+        args);
   } catch (const SceneError& e) {
     return bad(e.what());
-  }
-  if (!a.from || !a.to) return bad(a.scene + ": --from and --to are required");
-  for (const auto& [flag, v] : {std::pair{"--from", *a.from}, {"--to", *a.to}})
-    if (!std::isfinite(v)) return bad(a.scene + ": " + flag + " " + num(v) + ": must be finite");
-  if (*a.from == *a.to) return bad(a.scene + ": --from = --to = " + num(*a.to) + ": no interval");
-  if (a.step && !(std::isfinite(*a.step) && *a.step > 0.0 && *a.step <= std::abs(*a.to - *a.from)))
-    return bad(
-        a.scene + ": --step " + num(*a.step) +
-        ": must be a finite number > 0 and <= |to - from| = " + num(std::abs(*a.to - *a.from)));
-  if (a.rtol && !(std::isfinite(*a.rtol) && *a.rtol >= 1e-14 && *a.rtol <= 1e-6))
-    return bad(a.scene + ": --rtol " + num(*a.rtol) + ": must be a number in [1e-14, 1e-6]");
-  if (a.max_points < 2 || a.max_points > 1000000)
-    return bad(a.scene + ": --max-points " + std::to_string(a.max_points) +
-               ": must be an integer 2 ... 1000000");
-  // Both ends must be scenes the reader accepts, with harmonic forcing and a common period.
-  for (const auto& [flag, v] : {std::pair{"--from", *a.from}, {"--to", *a.to}}) {
-    Scene s;
-    try {
-      s = sweep::point_scene(axis, {v});
-    } catch (const SceneError& e) {
-      return bad(a.scene + ": " + flag + " " + num(v) + " (" + a.param + "): " + from_key(e));
-    }
-    if (!s.forcing.harmonic_only())
-      return bad(a.scene + ": forcing: continue needs harmonic forcing (a time series has no "
-                           "period map)");
-    if (!statistics_period(s))
-      return bad(a.scene + ": " + flag + " " + num(v) + " (" + a.param +
-                 "): the forcing frequencies have no common period; continue needs one");
-    if (s.run.model == Model::exact && s.run.method == Method::moreau)
-      return bad(a.scene + ": run.method = \"moreau\": the orbit's period map runs the exact law "
-                           "itself; allowed: auto, event");
   }
   if (!a.out.empty())
     if (auto why = check_out(a)) return bad(*why);
 
-  continuation::OrbitBranchOptions o;
-  o.from = *a.from;
-  o.to = *a.to;
-  o.step = a.step.value_or(0.0);
-  o.rtol = a.rtol;
-  o.max_points = a.max_points;
-  const continuation::SceneAt at = [&axis](double p) { return sweep::point_scene(axis, {p}); };
-  const continuation::OrbitBranch b = continuation::continue_orbits(at, o);
-  const nlohmann::json j = continuation::branch_json(b, keys, *a.from, *a.to);
+  const continuation::SceneAt at = [&in](double p) { return in.scene_at(p); };
+  const continuation::OrbitBranch b = continuation::continue_orbits(at, in.options);
+  const nlohmann::json j = continuation::branch_json(b, in.keys, *a.from, *a.to);
 
   if (!a.out.empty()) {
     std::string why;

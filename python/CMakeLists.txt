@@ -23,7 +23,8 @@ endif()
 file(GLOB python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(coulomb2d_python MODULE ${python_sources})
 target_link_libraries(coulomb2d_python PRIVATE coulomb2d::solver coulomb2d::reference
-                      coulomb2d::orbits coulomb2d::sweep coulomb2d_warnings)
+                      coulomb2d::orbits coulomb2d::sweep coulomb2d::continuation
+                      coulomb2d_warnings)
 # build/python/ is an importable tree: build/python/coulomb2d/{__init__.py, ..., _core*.so}
 set(COULOMB2D_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 set_target_properties(coulomb2d_python PROPERTIES OUTPUT_NAME _core

@@ -15,6 +15,8 @@ of a scene file (docs/scene-files.md). Bad input raises SceneError (a ValueError
 
     orb = coulomb2d.orbit("reproductions/scenes/fig6.toml", model="exact")
     orb["multipliers"]                   # complex numpy array, as `coulomb2d orbit --json`
+    b = coulomb2d.continue_branch(scene, param="forcing.x.Omega", from_=0.5, to=1.0)
+    b["points"][0]["max_abs_x"]          # the dict of `coulomb2d continue ... --json`
     rows = coulomb2d.sweep("examples/sweeps/frequency_sweep.toml", threads=2)   # list of dicts
     cols = coulomb2d.columns(rows)       # the same as numpy columns
 """
@@ -33,7 +35,7 @@ from ._core import Scene, SceneError, Sweep
 
 __version__ = _core.__version__
 __all__ = ["Scene", "SceneError", "Solution", "load", "scene", "to_toml", "run", "solve",
-           "orbit", "OrbitNotConverged", "Sweep", "load_sweep", "sweep_from", "sweep",
+           "orbit", "OrbitNotConverged", "continue_branch", "Sweep", "load_sweep", "sweep_from", "sweep",
            "sweep_lines", "columns", "regime_map", "reference", "__version__"]
 
 
@@ -181,6 +183,45 @@ def _integer(v, name):
     if isinstance(v, bool) or not isinstance(v, numbers.Integral):
         raise TypeError(f"{name} = {v!r}: must be an integer")
     return int(v)
+
+
+def _number(v, name):
+    if isinstance(v, bool) or not isinstance(v, numbers.Real):
+        raise TypeError(f"{name} = {v!r}: must be a number")
+    return float(v)
+
+
+def continue_branch(scene, *, param, from_, to, step=None, rtol=None, max_points=5000):
+    """The branch of periodic orbits of the scene followed in one parameter from `from_` to
+    `to` by pseudo-arclength continuation, with its special points (docs/continuation.md): the
+    object of `coulomb2d continue SCENE --param ... --from ... --to ... --json` as a dict, the
+    same numbers to the last bit (None where the JSON has null):
+
+        b = coulomb2d.continue_branch("scene.toml", param="forcing.x.Omega", from_=0.5, to=1.0)
+        [p["max_abs_x"] for p in b["points"]]           # the frequency response
+        [(s["kind"], s["param"]) for s in b["special_points"]]
+
+    `scene`: a Scene (with its overrides), a path or a dict. `param`: a scene key, or a list of
+    keys moved together (or "KEY1,KEY2" as the command takes it); the sweepable keys of
+    docs/sweeps.md. `step`: the largest step along the branch (default |to - from| / 50);
+    `rtol`: the period map's tolerance in [1e-14, 1e-6] (default: the scene's); `max_points`:
+    stop after this many points (2 ... 1000000). The arguments are checked by the command's
+    function, so the rules and messages are the command's but for the names (`from_` for
+    `--from`, `rtol` for `--rtol`): bad input raises SceneError (a ValueError) with the key.
+    A branch that cannot be continued (the command's exit code 1) is returned with
+    complete False and its message saying where and why. The GIL is released while it runs."""
+    if isinstance(param, str):
+        keys = param.split(",")
+    else:
+        keys = list(param)
+        for k in keys:
+            if not isinstance(k, str):
+                raise TypeError(f"param: a key is a str, not {type(k).__name__} ({k!r})")
+    numbers_ = dict(from_=_number(from_, "from_"), to=_number(to, "to"),
+                    step=None if step is None else _number(step, "step"),
+                    rtol=None if rtol is None else _number(rtol, "rtol"),
+                    max_points=_integer(max_points, "max_points"))
+    return _core._continue(_as_scene(scene), keys=keys, **numbers_)
 
 
 # --- sweeps (docs/sweeps.md) ---------------------------------------------------------------------

@@ -1,6 +1,6 @@
 // The extension module coulomb2d._core (the package python/coulomb2d/ wraps it): SceneError,
 // the string and JSON conversions, and the parts bound in scene.cpp, solve.cpp, orbit.cpp,
-// sweep.cpp and reference.cpp.
+// sweep.cpp, continuation.cpp and reference.cpp.
 #include <Python.h>
 
 #include "convert.hpp"
@@ -8,6 +8,8 @@
 #include "coulomb2d/version.hpp"
 
 namespace coulomb2d::python {
+
+void bind_continuation(py::module_& m); // continuation.cpp
 
 py::str text(const std::string& s) {
   PyObject* o = PyUnicode_DecodeUTF8(s.data(), static_cast<Py_ssize_t>(s.size()), "replace");
@@ -85,6 +87,7 @@ PYBIND11_MODULE(_core, m) {
   bind_solve(m);
   bind_orbit(m);
   bind_sweep(m);
+  bind_continuation(m);
   py::module_ ref = m.def_submodule("_reference", "The closed forms of coulomb2d::reference");
   bind_reference(ref);
 }

@@ -24,7 +24,7 @@ Scene point_scene(const Sweep& s, const std::vector<double>& axis_values) {
   detail::apply_point(t, keys, axis_values);
   std::ostringstream text;
   text << t;
-  return parse_scene(text.str(), s.base_name);
+  return parse_scene(text.str(), s.base_name, s.base_overrides);
 }
 
 PointResult run_point(const Scene& scene) {

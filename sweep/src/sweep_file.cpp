@@ -443,24 +443,33 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
 
 Sweep scene_axis(const fs::path& scene_file, const std::vector<std::string>& keys,
                  const std::string& flag) {
-  Sweep s;
-  s.file = scene_file;
-  s.base_name = scene_file;
   const std::string name = printable(scene_file.string(), 4096);
   const auto fail_file = [&](const std::string& why) {
     throw SceneError(scene_file.string(), "(file)",
                      name + ": (file): cannot read the scene file: " + why, "a readable TOML file");
   };
-  s.base_text = read_text(scene_file, "a scene file is a few hundred bytes of TOML",
-                          scene_max_file_bytes, fail_file);
-  s.base = parse_scene(s.base_text, scene_file);
+  const std::string text = read_text(scene_file, "a scene file is a few hundred bytes of TOML",
+                                     scene_max_file_bytes, fail_file);
+  return scene_axis(text, scene_file, keys, flag);
+}
+
+Sweep scene_axis(std::string_view scene_text, const fs::path& name,
+                 const std::vector<std::string>& keys, const std::string& flag,
+                 const SceneOverrides& overrides) {
+  Sweep s;
+  s.file = name;
+  s.base_name = name;
+  s.base_text = std::string(scene_text);
+  s.base_overrides = overrides;
+  s.base = parse_scene(s.base_text, name, overrides);
+  const std::string label = name.empty() ? std::string("<scene>") : printable(name.string(), 4096);
   const auto refuse = [&](const std::string& key, const std::string& why,
                           const std::string& allowed) {
-    throw SceneError(scene_file.string(), printable(key, 200),
-                     name + ": " + flag + " " + printable(key, 200) + ": " + why, allowed);
+    throw SceneError(name.string(), printable(key, 200),
+                     label + ": " + flag + " " + printable(key, 200) + ": " + why, allowed);
   };
   if (keys.empty()) refuse("", "no scene key given", "a sweepable scene key");
-  const toml::table base_table = toml::parse(s.base_text, scene_file.string());
+  const toml::table base_table = toml::parse(s.base_text, name.string());
   std::vector<std::string> seen;
   for (const std::string& k : keys) {
     if (!detail::is_sweepable(k)) {
@@ -475,6 +484,11 @@ Sweep scene_axis(const fs::path& scene_file, const std::vector<std::string>& key
       refuse(k, "given twice", "each key once");
     if (const auto why = detail::structure_problem(base_table, k, keys))
       refuse(k, *why, "a key the scene's structure allows");
+    // An override is applied after the axis values (point_scene): it would hide them.
+    for (const SceneOverride& o : overrides)
+      if (o.key == k)
+        refuse(k, "is also set by " + printable(o.origin, 80) + "; the parameter moves it",
+               "a key no override sets");
     seen.push_back(k);
   }
   s.axes.push_back(Axis{keys, {}, "list"});

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coulomb2d/scene.hpp"
+#include "coulomb2d/scene_file.hpp"
 
 namespace coulomb2d::sweep {
 
@@ -46,6 +47,9 @@ struct Sweep {
   /// resolve as in the base scene.
   std::string base_text;
   std::filesystem::path base_name;
+  /// Overrides every point is read with, after the axis values (scene_axis of a scene that
+  /// carries them, such as the Python module's Scene.with_overrides; a sweep file has none).
+  SceneOverrides base_overrides;
   Scene base; ///< the base scene as read (validated)
   std::vector<Axis> axes;
   std::optional<MapSettings> map;
@@ -76,6 +80,12 @@ Sweep parse_sweep(std::string_view toml_text, const std::filesystem::path& name)
 /// scene at p. Throws SceneError.
 Sweep scene_axis(const std::filesystem::path& scene_file, const std::vector<std::string>& keys,
                  const std::string& flag);
+/// The same from the scene's TOML text (`name` stands for the file in messages and resolves
+/// relative paths), read with `overrides` (the Python module's scenes carry them); a key that
+/// an override also sets is refused (the override would hide the parameter).
+Sweep scene_axis(std::string_view scene_text, const std::filesystem::path& name,
+                 const std::vector<std::string>& keys, const std::string& flag,
+                 const SceneOverrides& overrides = {});
 
 /// The keys an axis may name: the numeric scalar keys of a scene file (docs/scene-files.md), with
 /// `harmonics[N]` terms, plus `forcing.phase_difference` (phi_y - phi_x: sets forcing.y.phi to
