@@ -35,8 +35,8 @@ from ._core import Scene, SceneError, Sweep
 
 __version__ = _core.__version__
 __all__ = ["Scene", "SceneError", "Solution", "load", "scene", "to_toml", "run", "solve",
-           "orbit", "OrbitNotConverged", "continue_branch", "Sweep", "load_sweep", "sweep_from", "sweep",
-           "sweep_lines", "columns", "regime_map", "reference", "__version__"]
+           "orbit", "OrbitNotConverged", "continue_branch", "Sweep", "load_sweep", "sweep_from",
+           "sweep", "sweep_lines", "columns", "regime_map", "reference", "__version__"]
 
 
 def load(path):
