@@ -2,14 +2,16 @@
 points, counts) on a 1-D Den Hartog scene; its non-stop points have Den Hartog's closed-form
 amplitude; bad arguments raise SceneError with the command's message (the Python names for the
 flags); the GIL is released while a branch is followed."""
+import json
 import math
+import subprocess
 import sys
 
 import pytest
 
 import coulomb2d
 from coulomb2d import reference
-from conftest import cli_error, cli_json
+from conftest import CLI, cli_error, cli_json
 from test_threads import counts_during
 
 # Den Hartog's 1-D oscillator under the exact law (docs/physics.md): xi, mu_s = mu_k, beta. Its
@@ -90,6 +92,21 @@ def test_scene_overrides_are_read_with_every_point(scene_file, tmp_path):
     default = coulomb2d.continue_branch(str(scene_file), param="forcing.x.Omega,forcing.x.beta",
                                         from_=0.9, to=1.0)
     assert default["points"][-1]["max_abs_x"] != got["points"][-1]["max_abs_x"]
+
+
+def test_a_branch_that_ends_is_returned_incomplete(tmp_path):
+    """Undamped, mu/beta = 0.1: at resonance (Omega = 1) the amplitude grows without bound, so the
+    branch from 0.5 cannot reach 1.0 (tests/cli/continue). The command exits 1 with the same
+    object that the module returns (complete False, the message says where)."""
+    undamped = tmp_path / "undamped.toml"
+    undamped.write_text(SCENE.replace(f"xi = {XI}", "xi = 0.0").replace(f"= {MU}", "= 0.1"))
+    p = subprocess.run([CLI, "continue", undamped, "--param", "forcing.x.Omega", "--from", "0.5",
+                        "--to", "1.0", "--json"], capture_output=True, text=True)
+    assert p.returncode == 1, p.stderr
+    got = coulomb2d.continue_branch(str(undamped), param="forcing.x.Omega", from_=0.5, to=1.0)
+    same(without_seconds(got), without_seconds(json.loads(p.stdout)))
+    assert not got["complete"] and got["status"] == "failed" and "at p = " in got["message"]
+    assert got["points"] and got["points"][-1]["param"] < 1.0
 
 
 def test_non_stop_points_have_den_hartogs_amplitude(scene_file):
