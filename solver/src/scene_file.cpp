@@ -7,6 +7,7 @@
 // every message names the key as written in the file and its line.
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/printable.hpp"
+#include "coulomb2d/scene_document.hpp"
 
 #include <toml++/toml.h>
 
@@ -900,8 +901,7 @@ void apply_overrides(Context& c, toml::table& doc, const SceneOverrides& overrid
   }
 }
 
-Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name,
-                  const SceneOverrides& overrides) {
+toml::table parse_scene_document(std::string_view toml_text, const std::filesystem::path& name) {
   Context c;
   c.file = name.string();
   if (toml_text.size() > scene_max_file_bytes)
@@ -929,7 +929,18 @@ Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name,
   }
   // toml++ accepted what the lexer does not take for TOML (up to that line): refuse it.
   if (scan.anomaly) throw syntax(scan.anomaly_at, *scan.anomaly);
+  return doc;
+}
 
+Scene parse_scene(std::string_view toml_text, const std::filesystem::path& name,
+                  const SceneOverrides& overrides) {
+  return read_scene_document(parse_scene_document(toml_text, name), name, overrides);
+}
+
+Scene read_scene_document(toml::table doc, const std::filesystem::path& name,
+                          const SceneOverrides& overrides) {
+  Context c;
+  c.file = name.string();
   apply_overrides(c, doc, overrides);
   c.model_defaulted = !doc.at_path("run.model");
 

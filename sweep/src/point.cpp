@@ -4,11 +4,11 @@
 #include <toml++/toml.h>
 
 #include <exception>
-#include <sstream>
 
 #include "coulomb2d/orbits/orbit_json.hpp"
 #include "coulomb2d/orbits/periodic_orbit.hpp"
 #include "coulomb2d/output.hpp"
+#include "coulomb2d/scene_document.hpp"
 #include "coulomb2d/scene_file.hpp"
 #include "coulomb2d/solve.hpp"
 #include "scene_keys.hpp"
@@ -16,15 +16,13 @@
 namespace coulomb2d::sweep {
 
 Scene point_scene(const Sweep& s, const std::vector<double>& axis_values) {
-  // The base scene parsed and written back by toml++ keeps every double bit for bit (toml++
-  // writes 17 significant digits; checked in tests/sweep/point_test.cpp).
-  toml::table t = toml::parse(s.base_text, s.base_name.string());
+  // The base scene's document (as the reader parses it); the axis values are set in it and the
+  // reader reads it with every rule: no text in between, the values are the doubles themselves.
+  toml::table t = parse_scene_document(s.base_text, s.base_name);
   std::vector<std::vector<std::string>> keys;
   for (const Axis& a : s.axes) keys.push_back(a.keys);
   detail::apply_point(t, keys, axis_values);
-  std::ostringstream text;
-  text << t;
-  return parse_scene(text.str(), s.base_name, s.base_overrides);
+  return read_scene_document(std::move(t), s.base_name, s.base_overrides);
 }
 
 PointResult run_point(const Scene& scene) {
