@@ -49,6 +49,19 @@ Scene circle_light(double Omega) {
   return s;
 }
 
+// Lighter still: the march's periods per Omega grow like 1/xi, the continuation's cost does not
+// (it never integrates a transient): the ratio against xi, for the circle.
+Scene circle_xi_0_01(double Omega) {
+  Scene s = circle(Omega);
+  s.system.xi_x = s.system.xi_y = 0.01;
+  return s;
+}
+Scene circle_xi_0_005(double Omega) {
+  Scene s = circle(Omega);
+  s.system.xi_x = s.system.xi_y = 0.005;
+  return s;
+}
+
 Scene line_light(double Omega) {
   Scene s = line(Omega);
   s.system.xi_x = s.system.xi_y = 0.05;
@@ -147,6 +160,14 @@ BENCHMARK(BM_FrequencyResponse_Circle)->Iterations(1)->Unit(benchmark::kMillisec
 BENCHMARK(BM_FrequencyResponse_DenHartog)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrequencyResponse_Circle_xi_0_02)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrequencyResponse_DenHartog_xi_0_05)->Iterations(1)->Unit(benchmark::kMillisecond);
+void BM_FrequencyResponse_Circle_xi_0_01(benchmark::State& st) {
+  side_by_side(st, circle_xi_0_01);
+}
+void BM_FrequencyResponse_Circle_xi_0_005(benchmark::State& st) {
+  side_by_side(st, circle_xi_0_005);
+}
+BENCHMARK(BM_FrequencyResponse_Circle_xi_0_01)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrequencyResponse_Circle_xi_0_005)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

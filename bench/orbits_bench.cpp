@@ -52,26 +52,38 @@ struct March {
   bool ok = true;
 };
 
-// From rest, chunks of `chunk` periods (each a new solve() from the last state) (each continuing
-// from the last state) until the last period's |s(t) - s(t - T)| <= target; at most 2000 periods.
+// From rest, chunks of `chunk` periods until the last period's |s(t) - s(t - T)| <= target; at
+// most 2000 periods. A chunk is two solve() runs, chunk - 1 periods and then one, each from the
+// last end state (whole periods: the forcing phase is the same at each start), and the residual
+// is the difference of the two end states: no dense output enters it (the 1-D solver's samples at
+// T/64 interpolate to ~1e-10 only, which held a march near a flip above the target for good).
 March march(const Scene& scene, double T, int chunk) {
   March m;
   State s = scene.start;
-  while (m.residual > target && m.periods < 2000) {
-    Scene c = scene; // whole periods: the forcing phase is the same at each chunk's start
+  const auto run = [&](double periods) {
+    Scene c = scene;
     c.start = s;
-    c.run.duration = chunk * T;
+    c.run.duration = periods * T;
     SolveOptions so;
-    so.record_from = (chunk - 1) * T - 1e-9 * T;
+    so.record_from = periods * T * (1.0 - 1e-9); // the end state only
     const Solution sol = solve(c, so);
-    if (!sol.ok()) {
+    if (!sol.ok() || sol.samples.empty()) return false;
+    m.rhs += sol.stats.rhs_calls;
+    m.periods += periods;
+    s = sol.samples.back().state;
+    return true;
+  };
+  while (m.residual > target && m.periods < 2000) {
+    if (chunk > 1 && !run(chunk - 1)) {
       m.ok = false;
       break;
     }
-    m.rhs += sol.stats.rhs_calls;
-    m.periods += chunk;
-    s = sol.samples.back().state;
-    m.residual = dist(s, interpolate(sol, (chunk - 1) * T));
+    const State before = s;
+    if (!run(1)) {
+      m.ok = false;
+      break;
+    }
+    m.residual = dist(s, before);
   }
   m.state = s;
   return m;
@@ -90,7 +102,10 @@ void side_by_side(benchmark::State& st, const Scene& scene, int chunk, bool prob
     const March m = march(scene, T, chunk);
     const auto t2 = std::chrono::steady_clock::now();
     if (!orb.converged || !m.ok || m.residual > target) {
-      st.SkipWithError(orb.converged ? "the march did not reach 1e-10" : orb.message.c_str());
+      st.SkipWithError(orb.converged ? ("the march did not reach 1e-10 in 2000 periods (residual " +
+                                        std::to_string(m.residual) + ")")
+                                           .c_str()
+                                     : orb.message.c_str());
       return;
     }
     const double orbit_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -156,17 +171,19 @@ BENCHMARK_CAPTURE(side_by_side, stick_slip_slowest_xi_0_05_chunk_5, slow_stick_s
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
-// A 1-D two-stop orbit near its flip (beta 1 along x, xi 0.05, mu_k 0.3, mu_s 0.6, Omega 0.52:
-// the in-line multiplier -0.94 on a 51-point orbit sweep over Omega 0.3 ... 0.8; it passes -1
-// near 0.53, as in Shaw's case): the slowest 1-D stick-slip transient found. The march is the
-// 1-D closed-form solver; the orbit solver's cost includes its transverse probes (eight 2-D
-// flows: the line orbit's directional information, docs/orbits.md).
-Scene near_flip_1d() {
+// A 1-D two-stop orbit near its flip (beta 1 along x, xi 0.05, mu_k 0.3, mu_s 0.6): on a 51-point
+// orbit sweep over Omega 0.3 ... 0.8 the in-line multiplier of P rises to +1 near Omega 0.534 (the
+// half-period map's multiplier passes -1, as in Shaw's case, docs/orbits.md): 0.84 at Omega 0.50,
+// 0.940 at 0.52, 0.970 at 0.525, 0.993 at 0.53. The march (the 1-D closed-form solver) needs
+// ~ln(1e10)/(-ln rho) periods, the orbit solver a number that grows only with Newton's
+// iterations; its cost includes the transverse probes (eight 2-D flows: the line orbit's
+// directional information, docs/orbits.md) unless said.
+Scene near_flip_1d(double Omega = 0.52) {
   Scene s;
   s.system.xi_x = s.system.xi_y = 0.05;
   s.system.mu_k = 0.3;
   s.system.mu_s = 0.6;
-  s.forcing.x = AxisForcing::harmonic(1.0, 0.52, 0.0);
+  s.forcing.x = AxisForcing::harmonic(1.0, Omega, 0.0);
   s.run.model = Model::exact;
   s.run.rtol = rtol;
   return s;
@@ -174,10 +191,21 @@ Scene near_flip_1d() {
 BENCHMARK_CAPTURE(side_by_side, stick_slip_1d_near_flip_xi_0_05_chunk_5, near_flip_1d(), 5)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
-// The same without the transverse probes (OrbitOptions::transverse_sizes empty): the in-line orbit
-// and its in-line multipliers only, what the 1-D scene itself asks.
+// Without the transverse probes (OrbitOptions::transverse_sizes empty): the in-line orbit and its
+// in-line multipliers only, what the 1-D scene itself asks; at Omega 0.50, 0.52 and 0.525.
 BENCHMARK_CAPTURE(side_by_side, stick_slip_1d_near_flip_xi_0_05_no_probes_chunk_5, near_flip_1d(),
                   5, false)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(side_by_side, stick_slip_1d_Omega_0_50_xi_0_05_no_probes_chunk_5,
+                  near_flip_1d(0.50), 5, false)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(side_by_side, stick_slip_1d_Omega_0_525_xi_0_05_no_probes_chunk_5,
+                  near_flip_1d(0.525), 5, false)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(side_by_side, stick_slip_1d_Omega_0_525_xi_0_05_chunk_5, near_flip_1d(0.525), 5)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
