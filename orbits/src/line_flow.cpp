@@ -71,17 +71,20 @@ PeriodMapResult exact_flow_line(const Scene& scene, Vec2 d, double t0, const Sta
   sc.run.duration = duration;
   sc.run.rtol = tol.rtol;
   sc.run.atol = tol.atol;
-  // The whole flow is stored: its events build the monodromy (with a later record_from the
-  // earlier events are only counted, solve.hpp). Recording does not change the computation.
-  const Solution sol = solve(sc, {});
+  // The events build the monodromy: every event and stick interval is kept, no sample (the
+  // output grid would cost more than the slides). Recording does not change the computation.
+  SolveOptions so;
+  so.record_from = std::numeric_limits<double>::infinity();
+  so.keep_events = true;
+  const Solution sol = solve(sc, so);
   res.stats.rhs_calls = sol.stats.rhs_calls;
   res.stats.steps = sol.stats.steps;
   res.stats.time_integrated = duration;
-  if (!sol.ok() || sol.samples.empty()) {
+  if (!sol.ok()) {
     res.message = "the 1-D solver: " + std::string(to_string(sol.status)) + " " + sol.message;
     return res;
   }
-  res.state = sol.samples.back().state;
+  res.state = sol.final_state;
   const System& sy = scene.system;
   const double xi = sy.xi_x;
   M2 M;

@@ -180,7 +180,7 @@ bool Recorder::event(EventKind kind, const Sample& before, const Sample& after) 
 }
 
 bool Recorder::mark(EventKind kind, double t, Vec2 q) {
-  if (t >= record_from_) sol_.events.push_back({kind, t, q});
+  if (t >= events_from_) sol_.events.push_back({kind, t, q});
   ++sol_.stats.events;
   const Sample after{t, {}, {}, {}, 0.0, Mode::slip};
   if (ring_.size() < static_cast<std::size_t>(chatter_events) + 1) {
@@ -285,7 +285,7 @@ std::optional<StopExtrapolation> extrapolate_stop(const Scene& scene, double t, 
 void Recorder::stick(double begin, double end, Vec2 q) {
   if (!(end > begin)) return;
   ++sol_.stats.stick_intervals;
-  if (end >= record_from_) sol_.stick_intervals.push_back({begin, end, q});
+  if (end >= events_from_) sol_.stick_intervals.push_back({begin, end, q});
 }
 
 void Recorder::fail(Status status, std::string message) {

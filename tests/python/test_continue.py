@@ -205,11 +205,11 @@ def test_types():
 
 def test_the_gil_is_released(scene_file):
     """A Python thread counts while the branch is followed (the bound of test_threads.py: ten
-    switch intervals' worth of counting; with the GIL held it would get a few). 648 points with
-    a stop-count change, ~0.5 s."""
+    switch intervals' worth of counting; with the GIL held it would get a few). ~1300 points with
+    a stop-count change, ~0.5 s (step 0.001: long against the switch interval)."""
     b = {}
     during, rate, elapsed = counts_during(lambda: b.update(coulomb2d.continue_branch(
-        str(scene_file), param="forcing.x.Omega", from_=0.5, to=1.0, step=0.002, rtol=1e-12)))
+        str(scene_file), param="forcing.x.Omega", from_=0.5, to=1.0, step=0.001, rtol=1e-12)))
     assert b["complete"]
     assert elapsed > 0.3, elapsed  # long enough for the test to mean something
     assert during > 10 * sys.getswitchinterval() * rate, (during, rate, elapsed)

@@ -3,7 +3,8 @@
 // sink and one that streams while storing only the last period take the same steps (accepted,
 // rejected, f calls, events) to the same final state, bit for bit. The sink receives exactly the
 // samples a run with record_from = 0 stores, and a run with record_from = T0 stores those from T0
-// on; events and stick intervals before T0 are counted, not stored. (Before: with --out the event
+// on; events and stick intervals before T0 are counted, not stored (all stored with keep_events,
+// and no sample with record_from = infinity). (Before: with --out the event
 // solver's stiff steps ended on the output grid, 19.5 % more f calls, the final state 4.5e-14 off;
 // the 1-D solver scanned the recorded window on the output grid.)
 #include <gtest/gtest.h>
@@ -148,6 +149,27 @@ TEST(Recording, DoesNotChangeTheComputation) {
     for (const StickInterval& s : all.stick_intervals) sticks += s.end >= window.record_from;
     EXPECT_EQ(windowed.events.size(), events) << c.name;
     EXPECT_EQ(windowed.stick_intervals.size(), sticks) << c.name;
+    // keep_events: every event and stick interval stored, no sample, the same computation
+    SolveOptions events_only;
+    events_only.record_from = std::numeric_limits<double>::infinity();
+    events_only.keep_events = true;
+    const Solution kept = solve(c.scene, events_only);
+    expect_same_computation(bare, kept, c.name + ": events kept");
+    if (kept.exact_stick) { // (the exact solvers; Xia's models have no events)
+      EXPECT_TRUE(kept.samples.empty()) << c.name;
+      ASSERT_EQ(kept.events.size(), all.events.size()) << c.name;
+      for (std::size_t i = 0; i < kept.events.size(); ++i)
+        EXPECT_TRUE(kept.events[i].kind == all.events[i].kind &&
+                    kept.events[i].t == all.events[i].t &&
+                    kept.events[i].position.x == all.events[i].position.x &&
+                    kept.events[i].position.y == all.events[i].position.y)
+            << c.name << " event " << i;
+      ASSERT_EQ(kept.stick_intervals.size(), all.stick_intervals.size()) << c.name;
+      for (std::size_t i = 0; i < kept.stick_intervals.size(); ++i)
+        EXPECT_TRUE(kept.stick_intervals[i].begin == all.stick_intervals[i].begin &&
+                    kept.stick_intervals[i].end == all.stick_intervals[i].end)
+            << c.name << " stick interval " << i;
+    }
     EXPECT_EQ(all.stats.events, static_cast<std::int64_t>(all.events.size())) << c.name;
     EXPECT_EQ(all.stats.stick_intervals, static_cast<std::int64_t>(all.stick_intervals.size()))
         << c.name;

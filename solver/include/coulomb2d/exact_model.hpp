@@ -91,7 +91,8 @@ private:
 
 /// Fills a Solution: samples (from SolveOptions::record_from on; all of them to
 /// SolveOptions::sink when set), events with the two samples before and after, stick intervals
-/// (stored from record_from on, all counted), and the chatter guard.
+/// (stored from record_from on, or all with SolveOptions::keep_events; all counted), and the
+/// chatter guard.
 class Recorder {
 public:
   /// Events more than `chatter_events` within `chatter_span` of time: chattering.
@@ -102,6 +103,8 @@ public:
 
   Recorder(Solution& sol, const SolveOptions& options)
       : sol_(sol), record_from_(options.record_from),
+        events_from_(options.keep_events ? -std::numeric_limits<double>::infinity()
+                                         : options.record_from),
         sink_(options.sink ? &options.sink : nullptr) {}
 
   /// The sample of a sliding state: friction mu_k e with e = v/|v| (or F_in/|F_in| at v = 0).
@@ -118,15 +121,17 @@ public:
   /// event budget fired: the solution's status is then set.
   bool event(EventKind kind, const Sample& before, const Sample& after);
   /// An event without its two samples (time-stepping: the switch lies inside a step): counted,
-  /// stored from record_from on.
+  /// stored from record_from on (or always, keep_events).
   bool mark(EventKind kind, double t, Vec2 q);
-  /// A stick interval of positive length: counted, stored when it ends at or after record_from.
+  /// A stick interval of positive length: counted, stored when it ends at or after record_from
+  /// (or always, keep_events).
   void stick(double begin, double end, Vec2 q);
   void fail(Status status, std::string message);
 
 private:
   Solution& sol_;
   double record_from_;
+  double events_from_; // record_from, or -infinity with keep_events
   const SampleSink* sink_;
   double sink_t_ = -std::numeric_limits<double>::infinity(); // the last streamed time
   std::vector<double> ring_;                                 // the last chatter_events event times

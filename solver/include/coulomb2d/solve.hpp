@@ -15,6 +15,10 @@ struct SolveOptions {
   /// last periods), nor are the events before it and the stick intervals that end before it:
   /// those are counted (Stats::events, Stats::stick_intervals). +infinity stores nothing.
   double record_from = 0.0;
+  /// Store every event and stick interval of the whole run, whatever record_from (the exact
+  /// solvers): a caller that needs the events but not the samples (the periodic-orbit solver's
+  /// 1-D period map builds its monodromy from them) sets record_from to the end and this.
+  bool keep_events = false;
   /// When set, every sample of the whole run from t = 0 (the samples Solution::samples holds
   /// with record_from = 0) is handed to it as it is computed, whatever record_from: a run can
   /// stream its trajectory (TrajectoryCsvWriter, trajectory_writer.hpp) in bounded memory.
