@@ -23,7 +23,7 @@ struct OrbitArgs {
   std::string model, method;
   std::optional<double> rtol, alpha;
   long long multiple = 1;
-  bool json = false;
+  bool json = false, no_transverse = false;
   std::map<std::string, std::string> given; // the numbers as typed, by name, for messages
 };
 
@@ -49,6 +49,7 @@ int run_orbit(const OrbitArgs& a) {
   args.alpha = a.alpha;
   args.rtol = a.rtol;
   args.multiple = a.multiple;
+  args.transverse = !a.no_transverse;
   args.typed = a.given;
   orbits::OrbitInput in;
   try {
@@ -107,6 +108,9 @@ void add_orbit_command(CLI::App& app, int& exit_code) {
   CLI::Option* alpha =
       cmd->add_option("--alpha", a->alpha, "Override run.alpha (Xia's sech parameter, > 0)");
   cmd->add_option("--multiple", a->multiple, "k: the orbit's period is k statistics periods");
+  cmd->add_flag("--no-transverse", a->no_transverse,
+                "A line orbit (1-D motion) without its eight sideways 2-D probes: the in-line "
+                "orbit and multipliers only, `stable` the in-line verdict (docs/orbits.md)");
   cmd->add_flag("--json", a->json, "Print exactly one JSON object on stdout");
   cmd->footer("Exit codes: 0 converged, 1 not converged (or the flow failed; the status says "
               "which), 2 bad input.");

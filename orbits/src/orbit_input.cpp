@@ -67,6 +67,7 @@ OrbitInput orbit_input(const std::function<Scene(const SceneOverrides&)>& read,
          "a common period of the forcing");
   in.options.multiple = static_cast<int>(a.multiple);
   in.options.rtol = a.rtol;
+  if (!a.transverse) in.options.transverse_sizes.clear();
   return in;
 }
 

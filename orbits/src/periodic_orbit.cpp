@@ -344,6 +344,11 @@ private:
   // A line orbit's transverse behaviour: P of the 2-D exact law (this library's 2-D flow, which
   // resolves the turn of a nearly collinear approach at any speed in sigma) at perturbed states.
   void probe_transverse(const State& s) {
+    if (o_.transverse_sizes.empty()) {
+      out_.differentiable_reason += "; not probed sideways (transverse probes off): `stable` is "
+                                    "the in-line verdict alone";
+      return;
+    }
     const Vec2 d = *unknowns_.line, nrm{-d.y, d.x};
     PeriodMapOptions po = map_options_;
     po.jacobian = false;

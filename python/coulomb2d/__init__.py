@@ -127,7 +127,7 @@ def _complex_array(ms):
 
 
 def orbit(scene, *, model=None, method=None, alpha=None, rtol=None, multiple=1, check=True,
-          max_iterations=None, initial_guess=None):
+          max_iterations=None, initial_guess=None, transverse=True):
     """The periodic orbit of the scene and its stability: the fields of
     `coulomb2d orbit SCENE --json` (docs/orbits.md) as a dict, the same numbers to the last bit,
     with numpy arrays for
@@ -142,7 +142,8 @@ def orbit(scene, *, model=None, method=None, alpha=None, rtol=None, multiple=1, 
     own solver) as arrays t, x, y, vx, vy, mode.
 
     The arguments are the command's flags (model: "xia", "xia-isotropic", "exact"; method: the
-    marching run that starts Newton; alpha; rtol <= 1e-3; multiple k: the period is k T), read
+    marching run that starts Newton; alpha; rtol <= 1e-3; multiple k: the period is k T;
+    transverse=False for --no-transverse: a line orbit without its sideways probes), read
     by the same function as the command's, so the rules and messages are the same but for the
     name (`rtol` for `--rtol`): bad input raises SceneError with the key. Beyond the command:
     max_iterations (Newton's, default 40) and initial_guess (x, y, x', y' at t = 0: Newton starts
@@ -161,7 +162,7 @@ def orbit(scene, *, model=None, method=None, alpha=None, rtol=None, multiple=1, 
                      multiple=_integer(multiple, "multiple"),
                      max_iterations=(None if max_iterations is None
                                      else _integer(max_iterations, "max_iterations")),
-                     initial_guess=initial_guess)
+                     initial_guess=initial_guess, transverse=_boolean(transverse, "transverse"))
     j["multipliers"] = _complex_array(j["multipliers"])
     for k in ("fixed_point", "section_state"):
         j[k] = _real_array(j[k], (4,))
@@ -183,6 +184,12 @@ def _integer(v, name):
     if isinstance(v, bool) or not isinstance(v, numbers.Integral):
         raise TypeError(f"{name} = {v!r}: must be an integer")
     return int(v)
+
+
+def _boolean(v, name):
+    if not isinstance(v, bool):
+        raise TypeError(f"{name} = {v!r}: must be True or False")
+    return v
 
 
 def _number(v, name):

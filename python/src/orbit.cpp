@@ -34,13 +34,15 @@ void bind_orbit(py::module_& m) {
       "_orbit",
       [](const SceneDoc& d, std::optional<std::string> model, std::optional<std::string> method,
          std::optional<double> alpha, std::optional<double> rtol, long long multiple,
-         std::optional<int> max_iterations, std::optional<std::array<double, 4>> initial_guess) {
+         std::optional<int> max_iterations, std::optional<std::array<double, 4>> initial_guess,
+         bool transverse) {
         orbits::OrbitArguments a;
         a.model = std::move(model);
         a.method = std::move(method);
         a.alpha = alpha;
         a.rtol = rtol;
         a.multiple = multiple;
+        a.transverse = transverse;
         a.prefix = ""; // Python keywords: "rtol = 0.01 (run.rtol): ..."
         orbits::OrbitInput in =
             orbits::orbit_input([&](const SceneOverrides& o) { return d.read(o); }, a);
@@ -69,7 +71,7 @@ void bind_orbit(py::module_& m) {
       py::arg("scene"), py::kw_only(), py::arg("model") = py::none(),
       py::arg("method") = py::none(), py::arg("alpha") = py::none(), py::arg("rtol") = py::none(),
       py::arg("multiple") = 1, py::arg("max_iterations") = py::none(),
-      py::arg("initial_guess") = py::none(),
+      py::arg("initial_guess") = py::none(), py::arg("transverse") = true,
       "orbit_json(scene, periodic_orbit(scene, options)): the object of `coulomb2d orbit --json`, "
       "and the orbit's samples over one period as arrays (trajectory)");
 }

@@ -94,6 +94,24 @@ def test_line_orbit_arrays():
     assert all(p["block"].shape == (2, 2) for p in line["transverse"])
 
 
+def test_no_transverse_is_the_in_line_orbit():
+    """--no-transverse / transverse=False: the same Newton iterates (the probes run after it), so
+    the same fixed point and in-line block to the bit, no probe, the reason says what the
+    verdict means, and the cost is the in-line orbit's alone (the probes are eight 2-D flows)."""
+    fig4 = "reproductions/scenes/fig4.toml"
+    full = check_orbit(fig4, "--model", "exact", model="exact")
+    lean = check_orbit(fig4, "--model", "exact", "--no-transverse", model="exact",
+                       transverse=False)
+    assert np.array_equal(lean["fixed_point"], full["fixed_point"])
+    assert np.array_equal(lean["line"]["inline_block"], full["line"]["inline_block"])
+    assert lean["spectral_radius"] == full["spectral_radius"]
+    assert lean["line"]["transverse"] == [] and len(full["line"]["transverse"]) == 4
+    assert "the in-line verdict alone" in lean["differentiable_reason"]
+    assert lean["stats"]["rhs_calls"] < full["stats"]["rhs_calls"]
+    with pytest.raises(TypeError, match="transverse = 1: must be True or False"):
+        coulomb2d.orbit(fig4, transverse=1)
+
+
 def period_map(doc, name):
     """P(s): the state after one period from s at t = 0 by the scene's marching solver (the
     exact event solver, coulomb2d.run): code the orbit solver's period map does not share."""

@@ -1,5 +1,6 @@
 #pragma once
-// The input of `coulomb2d orbit SCENE.toml [--model --method --alpha --rtol --multiple]` and of
+// The input of `coulomb2d orbit SCENE.toml [--model --method --alpha --rtol --multiple
+// --no-transverse]` and of
 // Python's coulomb2d.orbit(scene, model=..., ...): the scene with the arguments as overrides, read
 // and validated once by the scene reader (scene_file.hpp, SceneOverride), then what the orbit
 // solver needs besides a valid scene. One set of rules and messages for the command and the
@@ -21,6 +22,9 @@ struct OrbitArguments {
   /// run.rtol and OrbitOptions::rtol (then atol = rtol / 100): at most 1e-3
   std::optional<double> rtol;
   long long multiple = 1; ///< k: the orbit's period is k statistics periods, 1 ... 1000
+  /// A line orbit's sideways probes (OrbitOptions::transverse_sizes); false (--no-transverse):
+  /// the in-line orbit only, its verdict `stable` the in-line one (what a 1-D scene asks).
+  bool transverse = true;
   /// How messages name an argument: prefix + name, "--rtol" for the command, "rtol" for Python.
   std::string prefix = "--";
   /// Numbers as typed, by name without the prefix ("rtol"), for messages (absent: as printed).
