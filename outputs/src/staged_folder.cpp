@@ -15,6 +15,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "process_identity.hpp"
 #include "signal_cleanup.hpp"
@@ -112,6 +113,15 @@ std::string staging_name_prefix(const fs::path& dir) {
   return dir.filename().string() + ".partial-";
 }
 
+// The staging folder is made under this hidden name, its marker written, then renamed to its
+// own name: it never appears without the marker that lets a later run prove its writer dead (a
+// SIGKILL between mkdir and the marker left a folder no run could remove). A kill within that
+// window leaves the hidden folder, removed like a staging folder when its marker is complete.
+std::string initial_name_prefix(const fs::path& dir) {
+  return "." + staging_name_prefix(dir);
+}
+constexpr std::string_view initial_suffix = ".init";
+
 bool all_digits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
@@ -179,17 +189,25 @@ std::vector<fs::path> stale_staging_folders(const fs::path& given) {
   const fs::path dir = resolve(given);
   const std::string prefix = staging_name_prefix(dir);
   std::error_code ec;
+  const std::string hidden = initial_name_prefix(dir);
   for (auto it = fs::directory_iterator(dir.parent_path(), ec); !ec && it != fs::end(it);
        it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.rfind(prefix, 0) != 0 || !all_digits(name.substr(prefix.size()))) continue;
+    std::string pid;
+    if (name.rfind(prefix, 0) == 0) {
+      pid = name.substr(prefix.size());
+    } else if (name.rfind(hidden, 0) == 0 && name.size() > hidden.size() + initial_suffix.size() &&
+               name.compare(name.size() - initial_suffix.size(), initial_suffix.size(),
+                            initial_suffix) == 0) {
+      pid = name.substr(hidden.size(), name.size() - hidden.size() - initial_suffix.size());
+    }
+    if (!all_digits(pid)) continue;
     if (it->is_symlink(ec) || !it->is_directory(ec)) continue;
     std::ifstream f(it->path() / staging_marker_name);
     std::stringstream text;
     text << f.rdbuf();
     const auto who = detail::parse_identity(text.str());
-    if (who && std::to_string(who->pid) == name.substr(prefix.size()) &&
-        detail::provably_dead(*who))
+    if (who && std::to_string(who->pid) == pid && detail::provably_dead(*who))
       out.push_back(it->path());
   }
   return out;
@@ -201,20 +219,34 @@ StagedFolder::StagedFolder(fs::path dir, FolderRules rules) : rules_(std::move(r
   std::error_code ec;
   for (const fs::path& stale : stale_staging_folders(dir_)) fs::remove_all(stale, ec);
   const detail::ProcessIdentity me = detail::self_identity();
-  staging_ = dir_.parent_path() / (staging_name_prefix(dir_) + std::to_string(me.pid));
-  if (::mkdir(staging_.c_str(), 0777) != 0) {
+  const fs::path staging =
+      dir_.parent_path() / (staging_name_prefix(dir_) + std::to_string(me.pid));
+  const fs::path initial =
+      dir_.parent_path() /
+      (initial_name_prefix(dir_) + std::to_string(me.pid) + std::string(initial_suffix));
+  std::error_code exists_ec;
+  if (fs::exists(staging, exists_ec))
+    throw OutputError(dir.string() + ": cannot create the staging folder " + staging.string() +
+                      ": " + errno_text(EEXIST) + " (this process is already writing into it)");
+  if (::mkdir(initial.c_str(), 0777) != 0) {
     const int e = errno;
-    throw OutputError(dir.string() + ": cannot create the staging folder " + staging_.string() +
+    throw OutputError(dir.string() + ": cannot create the staging folder " + initial.string() +
                       ": " + errno_text(e) +
                       (e == EEXIST ? " (this process is already writing into it)" : ""));
   }
+  staging_ = initial; // (discard() removes it if what follows fails)
   slot_ = detail::register_cleanup(staging_.string());
   try {
-    write_text(staging_ / staging_marker_name, detail::to_text(me));
+    write_text(initial / staging_marker_name, detail::to_text(me));
+    if (::rename(initial.c_str(), staging.c_str()) != 0)
+      throw OutputError(dir.string() + ": cannot rename the staging folder " + initial.string() +
+                        " to " + staging.string() + ": " + errno_text(errno));
   } catch (...) {
     discard();
     throw;
   }
+  staging_ = staging;
+  detail::update_cleanup(slot_, staging_.string());
 }
 
 StagedFolder::~StagedFolder() {

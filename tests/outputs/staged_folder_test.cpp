@@ -195,6 +195,40 @@ TEST_F(StagedFolderTest, StaleStagingFoldersOfDeadProcessesAreRemoved) {
   EXPECT_TRUE(fs::exists(unmarked)) << "a folder without a marker proves nothing";
 }
 
+TEST_F(StagedFolderTest, AStagingFolderNeverAppearsWithoutItsMarker) {
+  // It is made under a hidden name, marked, then renamed (a SIGKILL between mkdir and the marker
+  // left a folder no later run could prove dead, tests/cli/hostile_outputs.py): the folder seen
+  // under its own name has the marker, and nothing hidden is left.
+  {
+    StagedFolder s(dir_, rules());
+    EXPECT_TRUE(fs::exists(s.path() / staging_marker_name));
+    const fs::path hidden =
+        base_ / (".out.partial-" + std::to_string(::getpid()) + std::string(".init"));
+    EXPECT_FALSE(fs::exists(hidden));
+  }
+  EXPECT_TRUE(debris().empty()) << debris().front();
+  // A hidden folder left by a writer killed before its rename: removed when its marker proves
+  // the writer dead, kept without a marker.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::usleep(10000);
+  const unsigned long long child_start = start_time(child);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  const fs::path dead = base_ / (".out.partial-" + std::to_string(child) + ".init");
+  fs::create_directories(dead);
+  write(dead / staging_marker_name, marker_of(child, child_start));
+  const fs::path unmarked = base_ / ".out.partial-999999998.init";
+  fs::create_directories(unmarked);
+  const auto stale = stale_staging_folders(dir_);
+  ASSERT_EQ(stale.size(), 1u);
+  EXPECT_EQ(stale.front(), dead);
+  { StagedFolder s(dir_, rules()); }
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(unmarked));
+  fs::remove_all(unmarked);
+}
+
 TEST_F(StagedFolderTest, SigtermRemovesTheStagingFolder) {
   for (int sig : {SIGTERM, SIGINT, SIGHUP}) {
     const pid_t child = ::fork();
