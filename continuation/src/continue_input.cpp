@@ -26,13 +26,6 @@ std::string joined(const std::vector<std::string>& keys) {
   return s;
 }
 
-// The message of a point's scene error from its key on (the point's TOML is re-written text).
-std::string from_key(const SceneError& e) {
-  const std::string w = e.what();
-  const std::size_t at = w.find(": " + e.key());
-  return at == std::string::npos ? w : w.substr(at + 2);
-}
-
 } // namespace
 
 std::vector<std::string> split_keys(const std::string& text) {
@@ -94,7 +87,8 @@ ContinueInput continue_input(const std::function<sweep::Sweep(const std::vector<
     try {
       s = in.scene_at(v);
     } catch (const SceneError& e) {
-      fail(e.key(), f + " " + num(v) + " (" + param + "): " + from_key(e), e.allowed());
+      fail(e.key(), f + " " + num(v) + " (" + param + "): " + sweep::message_from_key(e),
+           e.allowed());
     }
     if (!s.forcing.harmonic_only())
       fail("forcing", "forcing: continue needs harmonic forcing (a time series has no period map)",

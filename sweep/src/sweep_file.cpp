@@ -304,14 +304,13 @@ std::string read_text(const fs::path& file, const std::string& what, std::size_t
   return text;
 }
 
-// The message of a scene error from its key on: "system.mu_k = -1: must be ...".
-std::string from_key(const SceneError& e) {
+} // namespace
+
+std::string message_from_key(const SceneError& e) {
   const std::string w = e.what();
   const std::size_t at = w.find(": " + e.key());
   return at == std::string::npos ? w : w.substr(at + 2);
 }
-
-} // namespace
 
 Sweep parse_sweep(std::string_view text, const fs::path& name) {
   Context c{name.string()};
@@ -373,7 +372,7 @@ Sweep parse_sweep(std::string_view text, const fs::path& name) {
       const toml::node* at =
           e.key().front() == '(' ? nullptr : doc.at_path("scene." + e.key()).node();
       throw SceneError(c.file, "scene." + e.key(),
-                       c.at(at ? at->source() : sn->source()) + "scene." + from_key(e),
+                       c.at(at ? at->source() : sn->source()) + "scene." + message_from_key(e),
                        e.allowed());
     }
   } else {

@@ -87,6 +87,10 @@ Sweep scene_axis(std::string_view scene_text, const std::filesystem::path& name,
                  const std::vector<std::string>& keys, const std::string& flag,
                  const SceneOverrides& overrides = {});
 
+/// A scene error's message from its key on ("system.mu_k = -1: must be ..."), without the file
+/// and position in front: for a message about a point, which names its own place.
+std::string message_from_key(const SceneError& e);
+
 /// The keys an axis may name: the numeric scalar keys of a scene file (docs/scene-files.md), with
 /// `harmonics[N]` terms, plus `forcing.phase_difference` (phi_y - phi_x: sets forcing.y.phi to
 /// forcing.x.phi + value).
