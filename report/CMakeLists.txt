@@ -38,13 +38,10 @@ set(_other_tests)
 if(EXISTS ${PROJECT_SOURCE_DIR}/reproductions/CMakeLists.txt)
   get_property(_other_tests DIRECTORY ${PROJECT_SOURCE_DIR}/reproductions PROPERTY TESTS)
 endif()
-foreach(fig fig3 fig4 fig5 fig6 fig7 fig8 denhartog beyond_timeseries alpha_convergence shaw)
-  foreach(t ${fig} reproduction_${fig})
-    if(t IN_LIST _other_tests)
-      list(APPEND _report_inputs ${t})
-    endif()
-  endforeach()
-endforeach()
+# Every test of reproductions/ writes BUILD/reproductions/<name>/ (through a staging folder the
+# report refuses to read): the report runs after all of them, whichever are in the run (a list of
+# names missed map_denhartog, map_elliptic and frf, and report_real read frf.partial-PID).
+list(APPEND _report_inputs ${_other_tests})
 # The benchmark smoke run writes BUILD/bench/; the stress grid BUILD/stress/.
 foreach(dir bench tests/stress)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
