@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace fs = std::filesystem;
 using namespace coulomb2d::outputs;
@@ -80,6 +81,18 @@ unsigned long long start_time(long pid) {
   unsigned long long t = 0;
   rest >> t;
   return t;
+}
+
+// A dead process: a child that has exited (its start time read while it is a zombie), as the
+// PID and start time a staging marker would record.
+std::pair<pid_t, unsigned long long> dead_child() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::usleep(10000);
+  const unsigned long long start = start_time(child);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return {child, start};
 }
 
 } // namespace
@@ -169,13 +182,7 @@ TEST_F(StagedFolderTest, AnUncommittedStagingFolderIsRemoved) {
 }
 
 TEST_F(StagedFolderTest, StaleStagingFoldersOfDeadProcessesAreRemoved) {
-  // A dead process: a child that has exited (its start time read while it is a zombie).
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  ::usleep(10000);
-  const unsigned long long child_start = start_time(child);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  const auto [child, child_start] = dead_child();
   const fs::path dead = base_ / ("out.partial-" + std::to_string(child));
   fs::create_directories(dead / "sub");
   write(dead / staging_marker_name, marker_of(child, child_start));
@@ -209,12 +216,7 @@ TEST_F(StagedFolderTest, AStagingFolderNeverAppearsWithoutItsMarker) {
   EXPECT_TRUE(debris().empty()) << debris().front();
   // A hidden folder left by a writer killed before its rename: removed when its marker proves
   // the writer dead, kept without a marker.
-  const pid_t child = ::fork();
-  if (child == 0) ::_exit(0);
-  ::usleep(10000);
-  const unsigned long long child_start = start_time(child);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  const auto [child, child_start] = dead_child();
   const fs::path dead = base_ / (".out.partial-" + std::to_string(child) + ".init");
   fs::create_directories(dead);
   write(dead / staging_marker_name, marker_of(child, child_start));

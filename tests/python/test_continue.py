@@ -11,7 +11,7 @@ import pytest
 
 import coulomb2d
 from coulomb2d import reference
-from conftest import CLI, cli_error, cli_json
+from conftest import CLI, cli_error, cli_json, same_as_json
 from test_threads import counts_during
 
 # Den Hartog's 1-D oscillator under the exact law (docs/physics.md): xi, mu_s = mu_k, beta. Its
@@ -39,23 +39,6 @@ def scene_file(tmp_path):
     return p
 
 
-def same(got, expected, path="branch"):
-    """got holds exactly the JSON's values: the same keys, the same doubles (==, not approx)."""
-    if isinstance(expected, dict):
-        assert isinstance(got, dict) and got.keys() == expected.keys(), (
-            f"{path}: keys {sorted(set(got) ^ set(expected))}")
-        for k in expected:
-            same(got[k], expected[k], f"{path}.{k}")
-    elif isinstance(expected, list):
-        assert isinstance(got, list) and len(got) == len(expected), f"{path}: {got!r}"
-        for i, (a, b) in enumerate(zip(got, expected)):
-            same(a, b, f"{path}[{i}]")
-    else:
-        assert type(got) is type(expected) or (
-            isinstance(got, float) and isinstance(expected, (int, float))), f"{path}: {got!r}"
-        assert got == expected, f"{path}: {got!r} vs {expected!r}"
-
-
 def without_seconds(b):
     b = dict(b)
     b["stats"] = {k: v for k, v in b["stats"].items() if k != "seconds"}  # wall time
@@ -68,7 +51,7 @@ def test_branch_is_the_command(scene_file):
     expected = cli_json("continue", scene_file, *flags)
     got = coulomb2d.continue_branch(str(scene_file), param="forcing.x.Omega", from_=0.6, to=0.8,
                                     rtol=RTOL)
-    same(without_seconds(got), without_seconds(expected))
+    same_as_json(without_seconds(got), without_seconds(expected))
     # not vacuous: a complete branch with points on both sides of the stop-count change
     assert got["complete"] and got["param"] == ["forcing.x.Omega"]
     assert len(got["points"]) >= 5
@@ -86,7 +69,7 @@ def test_scene_overrides_are_read_with_every_point(scene_file, tmp_path):
     s = coulomb2d.load(scene_file).with_overrides(rtol=1e-9)
     got = coulomb2d.continue_branch(s, param=["forcing.x.Omega", "forcing.x.beta"], from_=0.9,
                                     to=1.0)
-    same(without_seconds(got), without_seconds(expected))
+    same_as_json(without_seconds(got), without_seconds(expected))
     assert got["complete"]
     # the override changed the computation (the period map's tolerance): not the scene's 1e-6
     default = coulomb2d.continue_branch(str(scene_file), param="forcing.x.Omega,forcing.x.beta",
@@ -104,7 +87,7 @@ def test_a_branch_that_ends_is_returned_incomplete(tmp_path):
                         "--to", "1.0", "--json"], capture_output=True, text=True)
     assert p.returncode == 1, p.stderr
     got = coulomb2d.continue_branch(str(undamped), param="forcing.x.Omega", from_=0.5, to=1.0)
-    same(without_seconds(got), without_seconds(json.loads(p.stdout)))
+    same_as_json(without_seconds(got), without_seconds(json.loads(p.stdout)))
     assert not got["complete"] and got["status"] == "failed" and "at p = " in got["message"]
     assert got["points"] and got["points"][-1]["param"] < 1.0
 

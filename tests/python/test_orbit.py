@@ -12,33 +12,10 @@ import pytest
 
 import coulomb2d
 from coulomb2d import reference
-from conftest import SCENES, cli_error, cli_json
+from conftest import SCENES, cli_error, cli_json, same_as_json
 
 # The paper scenes with harmonic forcing (the orbit command refuses a time series).
 ORBIT_SCENES = [s for s in SCENES if s.stem.startswith("fig")]
-
-
-def same_as_json(got, expected, path="orbit"):
-    """`got` (orbit()'s dict) holds exactly the JSON's values, arrays for the JSON's lists."""
-    if isinstance(expected, dict):
-        assert isinstance(got, dict) and got.keys() == expected.keys(), (
-            f"{path}: keys {sorted(set(got) ^ set(expected))}")
-        for k in expected:
-            same_as_json(got[k], expected[k], f"{path}.{k}")
-    elif isinstance(got, np.ndarray):
-        assert got.dtype == np.float64, f"{path}: {got.dtype}"
-        flat = np.ravel(np.array(expected, dtype=object))
-        assert got.size == flat.size, f"{path}: shape {got.shape} for {expected}"
-        for a, b in zip(got.ravel(), flat):
-            assert (math.isnan(a) and b is None) or a == b, f"{path}: {a!r} vs {b!r}"
-    elif isinstance(expected, list):
-        assert isinstance(got, list) and len(got) == len(expected), f"{path}: {got!r}"
-        for i, (a, b) in enumerate(zip(got, expected)):
-            same_as_json(a, b, f"{path}[{i}]")
-    else:
-        assert type(got) is type(expected) or (
-            isinstance(got, float) and isinstance(expected, (int, float))), f"{path}: {got!r}"
-        assert got == expected, f"{path}: {got!r} vs {expected!r}"
 
 
 def same_multipliers(mu, expected, path):
