@@ -87,7 +87,7 @@ void measure_orbit(const Scene& scene, const orbits::PeriodicOrbit& orbit, Orbit
     p.energy_residual = p.phase = NAN;
     return;
   }
-  // The period's energy balance (the orbit's, energy_balance: 5-point Gauss-Legendre on each
+  // The period's energy balance (the orbit's, energy_balance: 8-point Gauss-Legendre on each
   // sample interval, never across a switch).
   const EnergyBalance& e = orbit.energy;
   p.slip_path_length = e.slip_path;
