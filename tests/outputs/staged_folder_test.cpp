@@ -39,6 +39,11 @@ protected:
     return out;
   }
 
+  // A folder `name` in base_ holding the staging marker of process `pid` started at `start`.
+  fs::path marked_folder(const std::string& name, long pid, unsigned long long start) const;
+  // stale_staging_folders finds exactly `dead`, and the next staged folder removes it.
+  void expect_only_stale_is_removed(const fs::path& dead) const;
+
   fs::path base_, dir_;
 };
 
@@ -96,6 +101,22 @@ std::pair<pid_t, unsigned long long> dead_child() {
 }
 
 } // namespace
+
+fs::path StagedFolderTest::marked_folder(const std::string& name, long pid,
+                                         unsigned long long start) const {
+  const fs::path dir = base_ / name;
+  fs::create_directories(dir);
+  write(dir / staging_marker_name, marker_of(pid, start));
+  return dir;
+}
+
+void StagedFolderTest::expect_only_stale_is_removed(const fs::path& dead) const {
+  const auto stale = stale_staging_folders(dir_);
+  ASSERT_EQ(stale.size(), 1u);
+  EXPECT_EQ(stale.front(), dead);
+  { StagedFolder s(dir_, rules()); }
+  EXPECT_FALSE(fs::exists(dead));
+}
 
 TEST_F(StagedFolderTest, ANewFolderAppearsWholeAtCommit) {
   StagedFolder s(dir_, rules());
@@ -183,21 +204,15 @@ TEST_F(StagedFolderTest, AnUncommittedStagingFolderIsRemoved) {
 
 TEST_F(StagedFolderTest, StaleStagingFoldersOfDeadProcessesAreRemoved) {
   const auto [child, child_start] = dead_child();
-  const fs::path dead = base_ / ("out.partial-" + std::to_string(child));
+  const fs::path dead = marked_folder("out.partial-" + std::to_string(child), child, child_start);
   fs::create_directories(dead / "sub");
-  write(dead / staging_marker_name, marker_of(child, child_start));
   write(dead / "sub" / "half.txt", "half");
   // A live process (our parent) and a reused PID (ours, with another start time).
-  const fs::path alive = base_ / ("out.partial-" + std::to_string(::getppid()));
-  fs::create_directories(alive);
-  write(alive / staging_marker_name, marker_of(::getppid(), start_time(::getppid())));
+  const fs::path alive = marked_folder("out.partial-" + std::to_string(::getppid()), ::getppid(),
+                                       start_time(::getppid()));
   const fs::path unmarked = base_ / "out.partial-999999999";
   fs::create_directories(unmarked);
-  const auto stale = stale_staging_folders(dir_);
-  ASSERT_EQ(stale.size(), 1u);
-  EXPECT_EQ(stale.front(), dead);
-  { StagedFolder s(dir_, rules()); }
-  EXPECT_FALSE(fs::exists(dead));
+  expect_only_stale_is_removed(dead);
   EXPECT_TRUE(fs::exists(alive)) << "a live process's staging folder is not touched";
   EXPECT_TRUE(fs::exists(unmarked)) << "a folder without a marker proves nothing";
 }
@@ -217,16 +232,11 @@ TEST_F(StagedFolderTest, AStagingFolderNeverAppearsWithoutItsMarker) {
   // A hidden folder left by a writer killed before its rename: removed when its marker proves
   // the writer dead, kept without a marker.
   const auto [child, child_start] = dead_child();
-  const fs::path dead = base_ / (".out.partial-" + std::to_string(child) + ".init");
-  fs::create_directories(dead);
-  write(dead / staging_marker_name, marker_of(child, child_start));
+  const fs::path dead =
+      marked_folder(".out.partial-" + std::to_string(child) + ".init", child, child_start);
   const fs::path unmarked = base_ / ".out.partial-999999998.init";
   fs::create_directories(unmarked);
-  const auto stale = stale_staging_folders(dir_);
-  ASSERT_EQ(stale.size(), 1u);
-  EXPECT_EQ(stale.front(), dead);
-  { StagedFolder s(dir_, rules()); }
-  EXPECT_FALSE(fs::exists(dead));
+  expect_only_stale_is_removed(dead);
   EXPECT_TRUE(fs::exists(unmarked));
   fs::remove_all(unmarked);
 }

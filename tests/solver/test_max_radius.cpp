@@ -3,6 +3,7 @@
 // statistics without the orbit class (AnalysisOptions::shape = false) against those with it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -92,6 +93,6 @@ TEST(MaxRadius, TheStatisticsDoNotDependOnTheOrbitClass) {
   EXPECT_EQ(part.steady_residual, full.steady_residual);
   EXPECT_EQ(part.steady, full.steady);
   EXPECT_EQ(part.stick_intervals.size(), full.stick_intervals.size());
-  EXPECT_GE(full.max_radius, std::hypot(0.0, full.max_abs_x));
+  EXPECT_GE(full.max_radius, std::max(full.max_abs_x, full.max_abs_y));
   EXPECT_LE(full.max_radius, std::hypot(full.max_abs_x, full.max_abs_y));
 }
