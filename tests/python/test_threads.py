@@ -30,8 +30,13 @@ def test_orbits_in_threads_give_the_serial_numbers():
     assert threaded == serial
 
 
-def counts_during(work):
-    """(counts of a Python thread while work() runs, counts per second alone, seconds)."""
+def counts_during(work, at_least=0.3):
+    """(counts of a Python thread while work() runs, counts per second alone, seconds).
+
+    work() is called again until it has run for at_least seconds in all: the bound of the tests
+    below asks for ten switch intervals (50 ms) of counting, and the work must last well beyond
+    that on any machine. A fixed workload does not: on a fast machine the branch of
+    test_continue.py took 0.26 s where this one takes 0.5 s."""
     count = 0
     stop = threading.Event()
 
@@ -45,8 +50,10 @@ def counts_during(work):
     time.sleep(0.05)
     before = count
     t0 = time.perf_counter()
-    work()
-    elapsed = time.perf_counter() - t0
+    elapsed = 0.0
+    while elapsed < at_least:
+        work()
+        elapsed = time.perf_counter() - t0
     during = count - before
     stop.set()
     t.join()
@@ -63,8 +70,7 @@ def test_the_gil_is_released_during_a_sweep():
                                        "values": [0.4, 0.41]}]}
     rows = []
     during, rate, elapsed = counts_during(lambda: rows.extend(coulomb2d.sweep(sweep, threads=1)))
-    assert [r["status"] for r in rows] == ["finished", "finished"]
-    assert elapsed > 0.3, elapsed
+    assert rows and {r["status"] for r in rows} == {"finished"}
     assert during > 10 * sys.getswitchinterval() * rate, (during, rate, elapsed)
 
 
@@ -75,5 +81,4 @@ def test_the_gil_is_released():
     switch intervals' worth of counting, not a share of the run: on a loaded machine the
     operating system, not the GIL, decides how much the thread runs."""
     during, rate, elapsed = counts_during(lambda: coulomb2d.run(FIG6, **LONG))
-    assert elapsed > 0.3, elapsed  # the scene is long enough for the test to mean something
     assert during > 10 * sys.getswitchinterval() * rate, (during, rate, elapsed)

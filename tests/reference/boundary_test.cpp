@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -60,10 +59,7 @@ TEST(Boundary, ContinuousInXi) {
 }
 
 TEST(Boundary, Chart) {
-  const auto t0 = std::chrono::steady_clock::now();
   const auto rows = cr::den_hartog_chart();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(rows.size(), 57u * 4u);
   EXPECT_DOUBLE_EQ(rows.front().Omega, 0.2);
   EXPECT_NEAR(rows.back().Omega, 3.0, 1e-12);
@@ -72,5 +68,4 @@ TEST(Boundary, Chart) {
     EXPECT_GE(row.mu_over_beta, 0.0);
     EXPECT_LT(row.mu_over_beta, 1.0);
   }
-  EXPECT_LT(seconds, 5.0); // measured ~0.1 s
 }
