@@ -494,14 +494,15 @@ LineBreakaway::LineBreakaway(const Forcing& forcing, Vec2 d) : forcing_(&forcing
 }
 
 LineBreakaway::Result LineBreakaway::operator()(double z_s, double mu_s, double t0, double t1,
-                                                double h, std::int64_t& calls) const {
+                                                double h, std::int64_t& calls,
+                                                bool after_touch) const {
   // G(t) = beta cos(theta), theta = Omega t + phi. |G - z_s| rises through mu_s where
   //   G = z_s + mu_s with G' > 0 (sin theta < 0): theta = -acos((z_s + mu_s) / beta) mod 2 pi, or
   //   G = z_s - mu_s with G' < 0 (sin theta > 0): theta = +acos((z_s - mu_s) / beta) mod 2 pi.
   // A level with 1 - 1e-6 < |c| < 1 + 1e-6 (tangent or nearly: the sampled search's margin
   // decides there) and a crossing within 1e-9 of t0 or t1 (which side of it is round-off) go to
-  // find_breakaway.
-  if (harmonic() && mu_s > 0.0 && t1 > t0) {
+  // find_breakaway, and so does a search after a touch.
+  if (harmonic() && mu_s > 0.0 && t1 > t0 && !after_touch) {
     const double T = two_pi / Omega_, guard = 1e-9 * std::max(1.0, std::abs(t1));
     const double theta0 = Omega_ * t0 + phi_;
     bool decided = true;
@@ -537,7 +538,7 @@ LineBreakaway::Result LineBreakaway::operator()(double z_s, double mu_s, double 
       return {best, true};
     }
   }
-  return {find_breakaway(*forcing_, z_s * d_, mu_s, t0, t1, h, calls), false};
+  return {find_breakaway(*forcing_, z_s * d_, mu_s, t0, t1, h, calls, after_touch), false};
 }
 
 } // namespace exact
@@ -606,11 +607,15 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
     rec.sample(slip_sample(0.0, z, dz, s));
   }
 
+  // A slide from rest that had zero length at a touch (|F_in| = mu_s to round-off): the mass did
+  // not move, it sticks, and the next breakaway is searched after the touch.
+  bool touch = false;
   while (t < t_end) {
     ++sol.stats.steps;
     progress(t);
     if (stuck) {
-      const auto tb = breakaway(z, mu_s, t, t_end, h, sol.stats.rhs_calls).t;
+      const auto tb = breakaway(z, mu_s, t, t_end, h, sol.stats.rhs_calls, touch).t;
+      touch = false;
       const double t_stop = tb.value_or(t_end);
       if (rec.records(t_stop)) // (else every tk < t_stop is before record_from)
         for (double tk = t + h; tk < t_stop; tk += h)
@@ -751,6 +756,16 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
       dz = je.dz;
       break;
     }
+    // A slide from rest of zero length: short_slide_stop found no positive s z' within 2^-40 of
+    // its first output step, so s z'' at the start, the net force |F_in| - mu_k, is at the
+    // closed form's round-off. That is a touch: with mu_s = mu_k where max |F_in| exceeds mu_s by
+    // ~1e-10 relative, the mass slides at speeds of ~1e-14 for ~1e-4 time units, below the
+    // round-off of z' (the phase Omega t of t ~ 100 alone is off by ~100 eps). Judged as a
+    // reversal (|F_in| >= mu_s, increasing), the same zero-length slide came again in zero time
+    // until the chatter guard ended the run (map_elliptic --full, dphi = 0, mu/beta = sqrt 2 (1 -
+    // 2.6e-10)). It is a stop: the mass sticks, and the breakaway search starts after the touch
+    // (once |F_in| has fallen below mu_s), which leaves out a displacement of ~1e-18.
+    const bool zero_length = dz == 0.0 && stop->t == t && stop->z == z;
     t = stop->t;
     z = stop->z;
     dz = 0.0;
@@ -759,7 +774,8 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
       return done();
     }
     const double F_in = stop->G - z; // G and G' in the closed form of the slide
-    if (exact::stop_is_reversal({F_in, 0.0}, {stop->dG, 0.0}, mu_s)) {
+    touch = zero_length;
+    if (!touch && exact::stop_is_reversal({F_in, 0.0}, {stop->dG, 0.0}, mu_s)) {
       const double s_before = s;
       s = sgn(F_in);
       if (!event(

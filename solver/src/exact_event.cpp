@@ -63,17 +63,46 @@ bool stop_is_reversal(Vec2 F_in, Vec2 dF_in, double mu_s) {
   return f > mu_s;
 }
 
-std::optional<double> find_upcrossing(const std::function<double(double)>& g,
-                                      const std::function<double(double)>& dg, double t0, double t1,
-                                      double h, std::int64_t& calls, double margin) {
+namespace {
+
+/// find_upcrossing with its state after a touch carried in and out: `armed` false means that g
+/// has not yet fallen below -margin since the touch (find_breakaway's pieces of a series share
+/// it).
+std::optional<double> upcrossing(const std::function<double(double)>& g,
+                                 const std::function<double(double)>& dg, double t0, double t1,
+                                 double h, std::int64_t& calls, double margin, bool& armed) {
   if (!(t1 > t0)) return std::nullopt;
   const auto n = static_cast<std::int64_t>(std::ceil((t1 - t0) / h));
   double a = t0, ga = g(a), da = dg(a);
   calls += 2;
+  armed = armed || ga < -margin;
   for (std::int64_t k = 1; k <= n; ++k) {
     const double b = k == n ? t1 : t0 + static_cast<double>(k) * (t1 - t0) / static_cast<double>(n);
     const double gb = g(b), db = dg(b);
     calls += 2;
+    if (!armed && da < 0.0 && db > 0.0) { // a local minimum in (a, b): below -margin, armed there
+      const double tm = bracketed_root(
+          [&](double t) {
+            ++calls;
+            return dg(t);
+          },
+          a, b, da, db);
+      const double gm = g(tm);
+      ++calls;
+      if (gm < -margin) {
+        armed = true;
+        a = tm;
+        ga = gm;
+        da = 0.0; // (the minimum: no maximum between it and b)
+      }
+    }
+    if (!armed) {
+      armed = gb < -margin;
+      a = b;
+      ga = gb;
+      da = db;
+      continue;
+    }
     if (ga < 0.0 && gb > margin) {
       return bracketed_root(
           [&](double t) {
@@ -106,8 +135,18 @@ std::optional<double> find_upcrossing(const std::function<double(double)>& g,
   return std::nullopt;
 }
 
+} // namespace
+
+std::optional<double> find_upcrossing(const std::function<double(double)>& g,
+                                      const std::function<double(double)>& dg, double t0, double t1,
+                                      double h, std::int64_t& calls, double margin,
+                                      bool after_touch) {
+  bool armed = !after_touch;
+  return upcrossing(g, dg, t0, t1, h, calls, margin, armed);
+}
+
 std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu_s, double t0,
-                                     double t1, double h, std::int64_t& calls) {
+                                     double t1, double h, std::int64_t& calls, bool after_touch) {
   const double F_max = std::hypot(forcing.x.amplitude_bound(), forcing.y.amplitude_bound());
   if (norm(q_s) + F_max < mu_s * (1.0 - 1e-12)) return std::nullopt; // |F - q_s| < mu_s always
   const auto g = [&](double t) {
@@ -117,7 +156,8 @@ std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu
   const auto dg = [&](double t) { return 2.0 * dot(forcing.value(t) - q_s, forcing.rate(t)); };
   // |F_in| must exceed mu_s beyond round-off (64 eps of mu_s^2): a touch is not a breakaway
   const double margin = 64.0 * eps * std::max(mu_s * mu_s, 1e-300);
-  if (forcing.harmonic_only()) return find_upcrossing(g, dg, t0, t1, h, calls, margin);
+  bool armed = !after_touch;
+  if (forcing.harmonic_only()) return upcrossing(g, dg, t0, t1, h, calls, margin, armed);
   // A series: piece by piece between its sample times. On a linear piece F is linear and g a
   // quadratic (plus the harmonic part, none in a scene file): its samples at the piece's ends
   // and the check of a local maximum between them find any crossing; a cubic piece is sampled
@@ -128,7 +168,7 @@ std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu
   for (double a = t0; a < t1;) {
     const double b = std::min(forcing.next_breakpoint(a), t1);
     const double hp = cubic ? std::min(h, (b - a) / 8.0) : h;
-    if (const auto r = find_upcrossing(g, dg, a, b, hp, calls, margin)) return r;
+    if (const auto r = upcrossing(g, dg, a, b, hp, calls, margin, armed)) return r;
     a = b;
   }
   return std::nullopt;

@@ -48,9 +48,14 @@ bool stop_is_reversal(Vec2 F_in, Vec2 dF_in, double mu_s);
 /// 1e-14 + 4 ulp in time. A start value g(t0) >= 0 is never a crossing (strict sign change), so
 /// an event just handled at t0 is not found again; g must exceed `margin` (not merely 0) for a
 /// crossing, so that a touch at round-off is not one. `calls` counts evaluations of g and dg.
+/// With after_touch, t0 is a touch the caller has handled (g(t0) = 0 to round-off at a maximum: a
+/// slide from it had zero length), and a crossing counts only once g has fallen below -margin
+/// after t0 (at a sample, or at a local minimum located between two samples); without it, the
+/// local maximum at t0 itself would be found again as a crossing just after t0.
 std::optional<double> find_upcrossing(const std::function<double(double)>& g,
                                       const std::function<double(double)>& dg, double t0, double t1,
-                                      double h, std::int64_t& calls, double margin);
+                                      double h, std::int64_t& calls, double margin,
+                                      bool after_touch = false);
 
 /// The breakaway time of a mass stuck at q_s from t0: the first upward crossing of
 /// |F(t) - q_s|^2 - mu_s^2 in (t0, t1] (find_upcrossing with spacing h); nullopt when it stays
@@ -58,8 +63,11 @@ std::optional<double> find_upcrossing(const std::function<double(double)>& g,
 /// With a time series the search runs piece by piece between its sample times (where F is
 /// linear, or a cubic, in closed form: no finer sampling is needed there than the harmonic part's
 /// h; a cubic piece is sampled at least 8 times), not at the series' smallest spacing.
+/// after_touch as for find_upcrossing: |F(t0) - q_s| = mu_s to round-off, and a slide from t0 had
+/// zero length.
 std::optional<double> find_breakaway(const Forcing& forcing, Vec2 q_s, double mu_s, double t0,
-                                     double t1, double h, std::int64_t& calls);
+                                     double t1, double h, std::int64_t& calls,
+                                     bool after_touch = false);
 
 /// The breakaway search of a mass stuck at z_s d on the line d of a collinear scene, whose forcing
 /// is F(t) = d G(t) (collinear_direction): the time find_breakaway(forcing, z_s d, ...) finds.
@@ -79,9 +87,10 @@ public:
     std::optional<double> t;  ///< the breakaway time; nullopt when it stays stuck up to t1
     bool closed_form = false; ///< false: find_breakaway decided
   };
-  /// The first breakaway in (t0, t1]; h and calls as for find_breakaway.
-  Result operator()(double z_s, double mu_s, double t0, double t1, double h,
-                    std::int64_t& calls) const;
+  /// The first breakaway in (t0, t1]; h, calls and after_touch as for find_breakaway (a touch
+  /// at t0 is a level crossed within 1e-9 of t0 or tangent to it: find_breakaway decides).
+  Result operator()(double z_s, double mu_s, double t0, double t1, double h, std::int64_t& calls,
+                    bool after_touch = false) const;
 
 private:
   const Forcing* forcing_;
