@@ -72,6 +72,16 @@ std::optional<double> upcrossing(const std::function<double(double)>& g,
                                  const std::function<double(double)>& dg, double t0, double t1,
                                  double h, std::int64_t& calls, double margin, bool& armed) {
   if (!(t1 > t0)) return std::nullopt;
+  // the root of f (g or dg) in [lo, hi], its evaluations counted
+  const auto root = [&calls](const std::function<double(double)>& f, double lo, double hi,
+                             double f_lo, double f_hi) {
+    return bracketed_root(
+        [&](double t) {
+          ++calls;
+          return f(t);
+        },
+        lo, hi, f_lo, f_hi);
+  };
   const auto n = static_cast<std::int64_t>(std::ceil((t1 - t0) / h));
   double a = t0, ga = g(a), da = dg(a);
   calls += 2;
@@ -81,12 +91,7 @@ std::optional<double> upcrossing(const std::function<double(double)>& g,
     const double gb = g(b), db = dg(b);
     calls += 2;
     if (!armed && da < 0.0 && db > 0.0) { // a local minimum in (a, b): below -margin, armed there
-      const double tm = bracketed_root(
-          [&](double t) {
-            ++calls;
-            return dg(t);
-          },
-          a, b, da, db);
+      const double tm = root(dg, a, b, da, db);
       const double gm = g(tm);
       ++calls;
       if (gm < -margin) {
@@ -103,30 +108,12 @@ std::optional<double> upcrossing(const std::function<double(double)>& g,
       da = db;
       continue;
     }
-    if (ga < 0.0 && gb > margin) {
-      return bracketed_root(
-          [&](double t) {
-            ++calls;
-            return g(t);
-          },
-          a, b, ga, gb);
-    }
+    if (ga < 0.0 && gb > margin) return root(g, a, b, ga, gb);
     if (ga < 0.0 && da > 0.0 && db < 0.0) { // a local maximum in (a, b): does it reach zero?
-      const double tm = bracketed_root(
-          [&](double t) {
-            ++calls;
-            return dg(t);
-          },
-          a, b, da, db);
+      const double tm = root(dg, a, b, da, db);
       const double gm = g(tm);
       ++calls;
-      if (gm > margin)
-        return bracketed_root(
-            [&](double t) {
-              ++calls;
-              return g(t);
-            },
-            a, tm, ga, gm);
+      if (gm > margin) return root(g, a, tm, ga, gm);
     }
     a = b;
     ga = gb;
