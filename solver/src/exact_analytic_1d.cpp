@@ -765,7 +765,8 @@ Solution solve_exact_analytic_1d(const Scene& scene, const SolveOptions& options
     // until the chatter guard ended the run (map_elliptic --full, dphi = 0, mu/beta = sqrt 2 (1 -
     // 2.6e-10)). It is a stop: the mass sticks, and the breakaway search starts after the touch
     // (once |F_in| has fallen below mu_s), which leaves out a displacement of ~1e-18.
-    const bool zero_length = dz == 0.0 && stop->t == t && stop->z == z;
+    // (stop->z is the closed form's z at the start: equal to z up to its round-off)
+    const bool zero_length = dz == 0.0 && stop->t == t;
     t = stop->t;
     z = stop->z;
     dz = 0.0;
