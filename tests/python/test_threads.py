@@ -36,7 +36,9 @@ def counts_during(work, at_least=0.3):
     work() is called again until it has run for at_least seconds in all: the bound of the tests
     below asks for ten switch intervals (50 ms) of counting, and the work must last well beyond
     that on any machine. A fixed workload does not: on a fast machine the branch of
-    test_continue.py took 0.26 s where this one takes 0.5 s."""
+    test_continue.py took 0.26 s where this one takes 0.5 s. Each work() must itself last well
+    beyond ten switch intervals: at every return to Python the counter may run for about one, so
+    a GIL-holding work() of a few ms repeated would pass the bound."""
     count = 0
     stop = threading.Event()
 
